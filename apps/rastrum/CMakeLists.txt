@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+add_executable(rastrum_cli main.cpp)
+set_target_properties(rastrum_cli PROPERTIES OUTPUT_NAME rastrum)
+target_link_libraries(rastrum_cli PRIVATE rastrum::rastrum CLI11::CLI11)
+rastrum_warnings(rastrum_cli)

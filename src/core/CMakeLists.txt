@@ -1,0 +1,1 @@
+rastrum_module(core SOURCES image.cpp)
