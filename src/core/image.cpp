@@ -16,6 +16,8 @@ Result<Image> Image::create(int width, int height, Rgba8 fill) {
 Image::Image(int width, int height, Rgba8 fill)
     : width_(width), height_(height), pixels_(std::size_t(width) * std::size_t(height), fill) {}
 
-void Image::clear(Rgba8 color) { std::fill(pixels_.begin(), pixels_.end(), color); }
+void Image::clear(Rgba8 color) {
+  std::fill(pixels_.begin(), pixels_.end(), color);
+}
 
 }  // namespace rastrum

@@ -35,7 +35,9 @@ inline Rgba8 to_rgba8(RgbaF c) {
 
 // "Source over" with straight alpha on 8-bit channels, rounded to nearest:
 // out = (src * a + dst * (255 - a)) / 255, and out alpha = a + dst_a * (255 - a) / 255.
-constexpr std::uint8_t mul_div_255(unsigned v) { return static_cast<std::uint8_t>((v + 127) / 255); }
+constexpr std::uint8_t mul_div_255(unsigned v) {
+  return static_cast<std::uint8_t>((v + 127) / 255);
+}
 constexpr Rgba8 blend_over(Rgba8 src, Rgba8 dst) {
   if (src.a == 255) return src;
   if (src.a == 0) return dst;

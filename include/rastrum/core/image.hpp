@@ -63,6 +63,8 @@ class Image {
 };
 
 // Writes one pixel: opaque colours replace, others blend "source over".
-inline void put_pixel(Rgba8& dst, Rgba8 src) { dst = src.opaque() ? src : blend_over(src, dst); }
+inline void put_pixel(Rgba8& dst, Rgba8 src) {
+  dst = src.opaque() ? src : blend_over(src, dst);
+}
 
 }  // namespace rastrum

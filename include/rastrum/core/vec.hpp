@@ -134,8 +134,7 @@ struct Mat3 {
 
 // 4x4 matrix, row-major, for 3D homogeneous transforms (column vectors, as OpenGL).
 struct Mat4 {
-  std::array<std::array<double, 4>, 4> m{
-      {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}};
+  std::array<std::array<double, 4>, 4> m{{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}};
 
   static constexpr Mat4 identity() { return {}; }
   constexpr double operator()(int r, int c) const { return m[r][c]; }
@@ -144,7 +143,8 @@ struct Mat4 {
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
         double s = 0;
-        for (int k = 0; k < 4; ++k) s += a.m[i][k] * b.m[k][j];
+        for (int k = 0; k < 4; ++k)
+          s += a.m[i][k] * b.m[k][j];
         r.m[i][j] = s;
       }
     return r;
@@ -152,7 +152,8 @@ struct Mat4 {
   // Applies to a point and returns homogeneous coordinates (x, y, z, w) without dividing.
   constexpr std::array<double, 4> apply_homogeneous(Point3d p) const {
     std::array<double, 4> r{};
-    for (int i = 0; i < 4; ++i) r[i] = m[i][0] * p.x + m[i][1] * p.y + m[i][2] * p.z + m[i][3];
+    for (int i = 0; i < 4; ++i)
+      r[i] = m[i][0] * p.x + m[i][1] * p.y + m[i][2] * p.z + m[i][3];
     return r;
   }
   constexpr Point3d apply(Point3d p) const {
@@ -167,7 +168,8 @@ struct Mat4 {
   constexpr Mat4 transposed() const {
     Mat4 r;
     for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) r.m[i][j] = m[j][i];
+      for (int j = 0; j < 4; ++j)
+        r.m[i][j] = m[j][i];
     return r;
   }
   friend constexpr bool operator==(const Mat4&, const Mat4&) = default;

@@ -40,8 +40,8 @@ struct PolygonOptions {
 
 // Counters from one scan conversion, for tests and benchmarks.
 struct ScanStats {
-  std::uint64_t crossings = 0;      // edge/scanline crossings evaluated
-  std::uint64_t exact_calls = 0;    // calls of the exact predicate
+  std::uint64_t crossings = 0;       // edge/scanline crossings evaluated
+  std::uint64_t exact_calls = 0;     // calls of the exact predicate
   std::uint64_t rational_calls = 0;  // of those, settled with GMP rationals
 };
 
