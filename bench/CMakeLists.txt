@@ -1,0 +1,43 @@
+# rastrum_bench: the shared workloads (../shared/spec/workloads.md) through rastrum and
+# the anchors, side by side in one binary. Every anchor is optional: one that is missing
+# at configure time is left out of the build (and the binary says so when it runs).
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(WARNING "Google Benchmark not found (Debian: libbenchmark-dev): bench/ is not built. "
+                  "Configure with -DRASTRUM_BUILD_BENCH=OFF to silence this.")
+  return()
+endif()
+
+add_executable(rastrum_bench main.cpp bench_raster.cpp)
+target_link_libraries(rastrum_bench PRIVATE rastrum::rastrum benchmark::benchmark)
+rastrum_warnings(rastrum_bench)
+
+# OpenCV (imgproc): Debian ships no CMake package for it, so find the pieces by hand.
+find_path(RASTRUM_OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4)
+find_library(RASTRUM_OPENCV_IMGPROC_LIBRARY opencv_imgproc)
+find_library(RASTRUM_OPENCV_CORE_LIBRARY opencv_core)
+if(RASTRUM_OPENCV_INCLUDE_DIR AND RASTRUM_OPENCV_IMGPROC_LIBRARY AND RASTRUM_OPENCV_CORE_LIBRARY)
+  target_include_directories(rastrum_bench SYSTEM PRIVATE ${RASTRUM_OPENCV_INCLUDE_DIR})
+  target_link_libraries(rastrum_bench PRIVATE ${RASTRUM_OPENCV_IMGPROC_LIBRARY}
+                                              ${RASTRUM_OPENCV_CORE_LIBRARY})
+  target_compile_definitions(rastrum_bench PRIVATE RASTRUM_HAVE_OPENCV)
+  message(STATUS "rastrum_bench: OpenCV anchor: ${RASTRUM_OPENCV_IMGPROC_LIBRARY}")
+else()
+  message(STATUS "rastrum_bench: OpenCV imgproc not found, built without the OpenCV anchor")
+endif()
+
+# cairo
+pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
+if(CAIRO_FOUND)
+  target_link_libraries(rastrum_bench PRIVATE PkgConfig::CAIRO)
+  target_compile_definitions(rastrum_bench PRIVATE RASTRUM_HAVE_CAIRO)
+  message(STATUS "rastrum_bench: cairo anchor: cairo ${CAIRO_VERSION}")
+else()
+  message(STATUS "rastrum_bench: cairo not found, built without the cairo anchor")
+endif()
+
+# One iteration of every benchmark, each drawing checked: seconds, for CI.
+if(BUILD_TESTING OR RASTRUM_BUILD_TESTS)
+  add_test(NAME bench_smoke COMMAND rastrum_bench --smoke)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+endif()

@@ -1,0 +1,242 @@
+// rastrum_bench: the workloads of ../shared/spec/workloads.md through rastrum and the
+// anchors, side by side in one process, then rastrum's ratio to each anchor.
+//
+//   rastrum_bench [--smoke] [Google Benchmark flags]
+//
+// --smoke (or RASTRUM_BENCH_SMOKE=1): every benchmark runs once, one iteration, and its
+// drawing is checked; exit status 1 when a check fails. For CI (ctest: bench_smoke).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "harness.hpp"
+#include "workloads.hpp"
+
+namespace rastrum_bench {
+namespace {
+
+std::vector<std::unique_ptr<Case>>& cases() {
+  static std::vector<std::unique_ptr<Case>> all;
+  return all;
+}
+std::vector<std::string>& anchor_notes() {
+  static std::vector<std::string> notes;
+  return notes;
+}
+
+bool g_smoke = false;
+std::vector<std::string> g_failures;
+
+void run_case(benchmark::State& state, Case* c) {
+  if (!c->drawing) c->drawing = c->make();
+  Drawing& d = *c->drawing;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    d.run();
+    benchmark::ClobberMemory();
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double iterations = static_cast<double>(state.iterations());
+  // The metrics from wall-clock time, as the benchmark's real time (UseRealTime).
+  for (const Metric& m : c->workload->metrics) {
+    state.counters[m.name] = m.rate ? m.per_run * iterations / seconds : 1e3 * seconds / iterations;
+  }
+  const std::uint64_t coverage = d.coverage();
+  state.counters["coverage"] = static_cast<double>(coverage);
+  for (const auto& [name, value] : d.extra_counters())
+    state.counters[name] = value;
+
+  std::string problem = d.check();
+  if (problem.empty() && c->workload->check) problem = c->workload->check(c->library, coverage);
+  if (!problem.empty()) {
+    const std::string msg = c->workload->id + "/" + c->library + ": " + problem;
+    if (std::find(g_failures.begin(), g_failures.end(), msg) == g_failures.end()) {
+      g_failures.push_back(msg);
+    }
+    state.SkipWithError(msg.c_str());
+  }
+}
+
+// The console output, plus the median (or single) run of every benchmark kept for the
+// ratio table.
+class CollectingReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.error_occurred) continue;
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
+      Result& out = results_[r.run_name.function_name];
+      out.counters.clear();
+      for (const auto& [name, counter] : r.counters)
+        out.counters[name] = counter.value;
+      out.repetitions = r.run_type == Run::RT_Aggregate ? r.repetitions : 1;
+    }
+  }
+  struct Result {
+    std::map<std::string, double> counters;
+    std::int64_t repetitions = 1;
+  };
+  const Result* find(const std::string& name) const {
+    auto it = results_.find(name);
+    return it == results_.end() ? nullptr : &it->second;
+  }
+
+ private:
+  std::map<std::string, Result> results_;
+};
+
+std::string format_metrics(const Workload& w, const CollectingReporter::Result& r) {
+  std::string s;
+  char buf[64];
+  for (std::size_t i = 0; i < w.metrics.size(); ++i) {
+    std::snprintf(buf, sizeof buf, i == 0 ? "%.3g %s" : " (%.3g %s)",
+                  r.counters.at(w.metrics[i].name), w.metrics[i].name.c_str());
+    s += buf;
+  }
+  return s;
+}
+
+void print_ratio_table(const CollectingReporter& rep) {
+  std::vector<const Workload*> workloads;
+  for (const auto& c : cases()) {
+    if (std::find(workloads.begin(), workloads.end(), c->workload) == workloads.end()) {
+      workloads.push_back(c->workload);
+    }
+  }
+  std::printf(
+      "\nrastrum vs anchors (%s; same run; ratio = rastrum's speed / the anchor's, "
+      ">1 means rastrum is faster)\n",
+      g_smoke ? "smoke mode: one iteration each, NOT a measurement" : "median of the repetitions");
+  for (const Workload* w : workloads) {
+    const auto* mine = rep.find(w->id + "/rastrum");
+    for (const auto& c : cases()) {
+      if (c->workload != w || c->library == "rastrum") continue;
+      const auto* theirs = rep.find(w->id + "/" + c->library);
+      if (!mine || !theirs) {
+        std::printf("%-12s rastrum vs %s: no result\n", w->title.c_str(), c->library.c_str());
+        continue;
+      }
+      const Metric& m = w->metrics.front();
+      const double a = mine->counters.at(m.name), b = theirs->counters.at(m.name);
+      const double ratio = m.rate ? a / b : b / a;
+      std::string goal;
+      for (const auto& [anchor, target] : w->goals) {
+        if (anchor != c->library) continue;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "  (goal >= %.2fx: %s)", target,
+                      ratio >= target ? "met" : "NOT met");
+        goal = buf;
+      }
+      std::printf("%-12s rastrum %s, %s %s, ratio %.2fx%s\n", w->title.c_str(),
+                  format_metrics(*w, *mine).c_str(), c->library.c_str(),
+                  format_metrics(*w, *theirs).c_str(), ratio, goal.c_str());
+    }
+  }
+  std::printf("\ncoverage (pixels not black after the run; sampling rules differ):\n");
+  for (const Workload* w : workloads) {
+    std::string line = w->title + ":";
+    for (const auto& c : cases()) {
+      if (c->workload != w) continue;
+      const auto* r = rep.find(w->id + "/" + c->library);
+      char buf[96];
+      if (r) {
+        std::snprintf(buf, sizeof buf, " %s %.0f", c->library.c_str(), r->counters.at("coverage"));
+      } else {
+        std::snprintf(buf, sizeof buf, " %s -", c->library.c_str());
+      }
+      line += buf;
+    }
+    if (w->reference_coverage > 0) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " (area %.2f px^2)", w->reference_coverage);
+      line += buf;
+    }
+    std::printf("%s\n", line.c_str());
+  }
+}
+
+}  // namespace
+
+void add_case(const Workload& workload, std::string library,
+              std::function<std::unique_ptr<Drawing>()> make) {
+  auto c = std::make_unique<Case>();
+  c->workload = &workload;
+  c->library = std::move(library);
+  c->make = std::move(make);
+  cases().push_back(std::move(c));
+}
+
+void note_anchor(std::string line) {
+  anchor_notes().push_back(std::move(line));
+}
+
+}  // namespace rastrum_bench
+
+int main(int argc, char** argv) {
+  using namespace rastrum_bench;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--smoke") == 0) {
+      g_smoke = true;
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  if (const char* env = std::getenv("RASTRUM_BENCH_SMOKE");
+      env && *env != '\0' && std::strcmp(env, "0") != 0) {
+    g_smoke = true;
+  }
+  int nargs = static_cast<int>(args.size());
+  args.push_back(nullptr);
+  benchmark::Initialize(&nargs, args.data());
+  if (benchmark::ReportUnrecognizedArguments(nargs, args.data())) return 2;
+
+  // The generators must reproduce the definition's figures before anything is timed.
+  if (std::string bad = check_workloads(); !bad.empty()) {
+    std::fprintf(stderr, "rastrum_bench: workload generator check failed: %s\n", bad.c_str());
+    return 1;
+  }
+
+  register_raster_cases();
+  std::printf(
+      "rastrum_bench%s: workloads W1, W2, W4, W5 generated and checked "
+      "(W4 shoelace area %.2f px^2)\n",
+      g_smoke ? " --smoke" : "", shoelace_area(w4_star_polygon()));
+  for (const std::string& note : anchor_notes())
+    std::printf("  %s\n", note.c_str());
+  std::fflush(stdout);
+
+  for (const auto& c : cases()) {
+    auto* b = benchmark::RegisterBenchmark((c->workload->id + "/" + c->library).c_str(), run_case,
+                                           c.get());
+    b->UseRealTime()->Unit(benchmark::kMillisecond);
+    if (g_smoke) {
+      b->Iterations(1)->Repetitions(1);
+    } else {
+      b->MinTime(0.3)->Repetitions(7)->ReportAggregatesOnly(true);
+    }
+  }
+
+  CollectingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  print_ratio_table(reporter);
+  benchmark::Shutdown();
+
+  if (!g_failures.empty()) {
+    std::fprintf(stderr, "\nrastrum_bench: %zu check(s) failed:\n", g_failures.size());
+    for (const std::string& f : g_failures)
+      std::fprintf(stderr, "  %s\n", f.c_str());
+    return 1;
+  }
+  if (g_smoke) std::printf("\nsmoke: all drawings sane\n");
+  return 0;
+}
