@@ -1,3 +1,5 @@
-rastrum_module(scene SOURCES scene.cpp
+# nlohmann_json is header-only and used only inside the loader: BUILD_INTERFACE keeps it
+# out of the installed package's link interface.
+rastrum_module(scene SOURCES scene.cpp parse.cpp suggest.cpp showcase.cpp
   DEPS rastrum_core rastrum_raster
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

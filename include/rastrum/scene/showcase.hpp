@@ -1,0 +1,31 @@
+// The built-in showcase: a poster of what rastrum draws, made only of scene shapes (so it
+// renders through the same path as any scene file). Each panel is a function that adds
+// its shapes inside its area; later capabilities add panels to the list.
+#pragma once
+
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "rastrum/core/image.hpp"
+#include "rastrum/scene/scene.hpp"
+
+namespace rastrum::scene {
+
+inline constexpr int kShowcaseWidth = 1024;
+inline constexpr int kShowcaseHeight = 768;
+
+struct ShowcasePanel {
+  std::string_view name;
+  // Where the panel draws, in canvas pixels (inclusive bounds).
+  PixelRect area;
+  void (*build)(std::vector<Shape>& shapes, const PixelRect& area);
+};
+
+// The panels, in drawing order.
+std::span<const ShowcasePanel> showcase_panels();
+
+// The whole poster as a scene.
+Scene showcase_scene();
+
+}  // namespace rastrum::scene

@@ -1,0 +1,553 @@
+// The scene loader: JSON text to a validated Scene, with one error message that names the
+// place of the first problem found.
+//
+// Checks run in a fixed order so that the reported error does not depend on the JSON
+// library's key order: within an object, unknown keys first, then the known keys in the
+// order the format lists them. Nothing here recurses on the input's nesting (the JSON
+// library's parser and destructor are iterative too), so deeply nested input is safe.
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <limits>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rastrum/scene/scene.hpp"
+#include "scene/suggest_p.hpp"
+
+namespace rastrum::scene {
+namespace {
+
+using json = nlohmann::json;
+using Keys = std::initializer_list<std::string_view>;
+
+std::string quote(std::string_view s) {
+  return json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+// A short rendering of a JSON value for "got ..." in messages: scalars as written, arrays
+// and objects abbreviated (at most two levels and a few elements, so the text stays short
+// however large or deep the value is).
+void describe_into(const json& v, int depth, std::string& out) {
+  constexpr std::size_t kMaxItems = 4;
+  constexpr std::size_t kMaxString = 40;
+  if (v.is_string()) {
+    const auto& s = v.get_ref<const std::string&>();
+    std::string text = quote(s.size() > kMaxString ? s.substr(0, kMaxString) : s);
+    if (s.size() > kMaxString) text.insert(text.size() - 1, "...");
+    out += text;
+  } else if (v.is_number_float() && !std::isfinite(v.get<double>())) {
+    out += "a non-finite number";
+  } else if (v.is_array() || v.is_object()) {
+    const bool array = v.is_array();
+    if (v.empty()) {
+      out += array ? "[]" : "{}";
+      return;
+    }
+    if (depth >= 2) {
+      out += array ? "[...]" : "{...}";
+      return;
+    }
+    out += array ? '[' : '{';
+    std::size_t n = 0;
+    for (auto it = v.begin(); it != v.end(); ++it, ++n) {
+      if (n > 0) out += ", ";
+      if (n == kMaxItems) {
+        out += "...";
+        break;
+      }
+      if (!array) out += quote(it.key()) + ": ";
+      describe_into(*it, depth + 1, out);
+    }
+    out += array ? ']' : '}';
+  } else {
+    out += v.dump();
+  }
+}
+
+std::string describe(const json& v) {
+  std::string out;
+  describe_into(v, 0, out);
+  return out;
+}
+
+std::string join(std::string_view path, std::string_view key) {
+  if (path.empty()) return std::string(key);
+  return std::string(path) + "." + std::string(key);
+}
+std::string index(std::string_view path, std::size_t i) {
+  return std::string(path) + "[" + std::to_string(i) + "]";
+}
+
+Error fail(std::string_view path, std::string_view message) {
+  if (path.empty()) return make_error(std::string(message));
+  return make_error(std::string(path) + ": " + std::string(message));
+}
+Error expected(std::string_view path, std::string_view what, const json& got) {
+  return fail(path, "expected " + std::string(what) + ", got " + describe(got));
+}
+
+// "a", "b", or "c" (or with an empty conjunction: "a", "b", "c").
+std::string list_names(Keys names, std::string_view conjunction = "or") {
+  std::string out;
+  std::size_t n = 0;
+  for (std::string_view name : names) {
+    if (n > 0 && n + 1 == names.size() && !conjunction.empty())
+      out += (names.size() == 2 ? " " : ", ") + std::string(conjunction) + " ";
+    else if (n > 0)
+      out += ", ";
+    out += quote(name);
+    ++n;
+  }
+  return out;
+}
+
+// Unknown keys are errors: a misspelt optional key would otherwise be silently ignored.
+Status check_keys(const json& object, std::string_view path, Keys allowed, std::string_view owner) {
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    const std::string& key = it.key();
+    bool known = false;
+    for (std::string_view a : allowed)
+      known = known || a == key;
+    if (known) continue;
+    std::string message = "unknown key " + quote(key);
+    if (auto hint = detail::closest_match(key, allowed))
+      message += " (did you mean " + quote(*hint) + "?)";
+    else
+      message += " (keys of " + std::string(owner) + ": " + list_names(allowed, "") + ")";
+    return fail(path, message);
+  }
+  return {};
+}
+
+const json* find(const json& object, std::string_view key) {
+  auto it = object.find(key);
+  return it == object.end() ? nullptr : &*it;
+}
+
+Result<const json*> require(const json& object, std::string_view path, std::string_view key) {
+  if (const json* v = find(object, key)) return v;
+  return fail(path, "missing key " + quote(key));
+}
+
+// An integer in [lo, hi]. Numbers written with a fraction or exponent are accepted when
+// their value is a whole number (3.0, 1e3), as JSON does not tell them apart.
+Result<std::int64_t> get_integer(const json& v, std::string_view path, std::int64_t lo,
+                                 std::int64_t hi) {
+  auto out_of_range = [&] {
+    return fail(path, describe(v) + " is out of range (" + std::to_string(lo) + ".." +
+                          std::to_string(hi) + ")");
+  };
+  std::int64_t value = 0;
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    if (u > std::uint64_t(hi)) return out_of_range();
+    value = std::int64_t(u);
+  } else if (v.is_number_integer()) {
+    value = v.get<std::int64_t>();
+  } else if (v.is_number_float()) {
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) return expected(path, "a finite number", v);
+    if (std::floor(d) != d) return expected(path, "an integer", v);
+    // Compare as doubles first: converting an out-of-range double to int64 is undefined.
+    if (d < double(lo) || d > double(hi)) return out_of_range();
+    value = std::int64_t(d);
+  } else {
+    return expected(path, "an integer", v);
+  }
+  if (value < lo || value > hi) return out_of_range();
+  return value;
+}
+
+Result<double> get_finite(const json& v, std::string_view path) {
+  if (!v.is_number()) return expected(path, "a number", v);
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) return expected(path, "a finite number", v);
+  return d;
+}
+
+Result<bool> get_bool(const json& v, std::string_view path) {
+  if (!v.is_boolean()) return expected(path, "true or false", v);
+  return v.get<bool>();
+}
+
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+constexpr std::string_view kColorForms =
+    "a colour \"#rrggbb\", \"#rrggbbaa\", [r, g, b] or [r, g, b, a]";
+
+Result<Rgba8> get_color(const json& v, std::string_view path) {
+  if (v.is_string()) {
+    const auto& s = v.get_ref<const std::string&>();
+    if ((s.size() == 7 || s.size() == 9) && s[0] == '#') {
+      std::uint8_t channels[4] = {0, 0, 0, 255};
+      bool ok = true;
+      for (std::size_t c = 0; c * 2 + 1 < s.size(); ++c) {
+        const int hi = hex_digit(s[1 + 2 * c]), lo = hex_digit(s[2 + 2 * c]);
+        ok = ok && hi >= 0 && lo >= 0;
+        if (ok) channels[c] = std::uint8_t(hi * 16 + lo);
+      }
+      if (ok) return Rgba8{channels[0], channels[1], channels[2], channels[3]};
+    }
+    return expected(path, kColorForms, v);
+  }
+  if (v.is_array() && (v.size() == 3 || v.size() == 4)) {
+    std::uint8_t channels[4] = {0, 0, 0, 255};
+    for (std::size_t c = 0; c < v.size(); ++c) {
+      auto value = get_integer(v[c], index(path, c), 0, 255);
+      if (!value) return value.error();
+      channels[c] = std::uint8_t(*value);
+    }
+    return Rgba8{channels[0], channels[1], channels[2], channels[3]};
+  }
+  return expected(path, kColorForms, v);
+}
+
+Result<Point2i> get_integer_point(const json& v, std::string_view path) {
+  if (!v.is_array() || v.size() != 2) return expected(path, "[x, y]", v);
+  constexpr std::int64_t kMax = raster::kMaxLineCoordinate;
+  auto x = get_integer(v[0], index(path, 0), -kMax, kMax);
+  if (!x) return x.error();
+  auto y = get_integer(v[1], index(path, 1), -kMax, kMax);
+  if (!y) return y.error();
+  return Point2i{*x, *y};
+}
+
+Result<Point2d> get_point(const json& v, std::string_view path) {
+  if (!v.is_array() || v.size() != 2) return expected(path, "[x, y]", v);
+  auto x = get_finite(v[0], index(path, 0));
+  if (!x) return x.error();
+  auto y = get_finite(v[1], index(path, 1));
+  if (!y) return y.error();
+  return Point2d{*x, *y};
+}
+
+template <class Point, class Get>
+Result<std::vector<Point>> get_points(const json& v, std::string_view path, Get get) {
+  if (!v.is_array()) return expected(path, "an array of [x, y] points", v);
+  std::vector<Point> points;
+  points.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    auto p = get(v[i], index(path, i));
+    if (!p) return p.error();
+    points.push_back(*p);
+  }
+  return points;
+}
+
+// One of a fixed set of names.
+template <class Enum>
+struct Name {
+  std::string_view name;
+  Enum value;
+};
+
+template <class Enum, std::size_t N>
+Result<Enum> get_name(const json& v, std::string_view path, std::string_view what,
+                      const Name<Enum> (&names)[N], Keys spellings) {
+  if (!v.is_string()) return expected(path, "a string", v);
+  const auto& s = v.get_ref<const std::string&>();
+  for (const auto& n : names)
+    if (n.name == s) return n.value;
+  std::string message = "unknown " + std::string(what) + " " + quote(s);
+  if (auto hint = detail::closest_match(s, spellings))
+    message += " (did you mean " + quote(*hint) + "?)";
+  else
+    message += " (expected " + list_names(spellings) + ")";
+  return fail(path, message);
+}
+
+constexpr Name<LineAlgorithm> kLineAlgorithms[] = {{"midpoint", LineAlgorithm::midpoint},
+                                                   {"dda", LineAlgorithm::dda}};
+const Keys kLineAlgorithmNames = {"midpoint", "dda"};
+constexpr Name<FillRule> kFillRules[] = {{"even-odd", FillRule::even_odd},
+                                         {"nonzero", FillRule::nonzero}};
+const Keys kFillRuleNames = {"even-odd", "nonzero"};
+constexpr Name<PolygonAlgorithm> kPolygonAlgorithms[] = {
+    {"scanline", PolygonAlgorithm::scanline}, {"half-space", PolygonAlgorithm::half_space}};
+const Keys kPolygonAlgorithmNames = {"scanline", "half-space"};
+
+// Reads the optional keys shared by several shapes; absent keys keep the defaults.
+Status read_color(const json& shape, std::string_view path, Rgba8& color) {
+  if (const json* v = find(shape, "color")) {
+    auto c = get_color(*v, join(path, "color"));
+    if (!c) return c.error();
+    color = *c;
+  }
+  return {};
+}
+Status read_line_algorithm(const json& shape, std::string_view path, LineAlgorithm& algorithm) {
+  if (const json* v = find(shape, "algorithm")) {
+    auto a = get_name(*v, join(path, "algorithm"), "line algorithm", kLineAlgorithms,
+                      kLineAlgorithmNames);
+    if (!a) return a.error();
+    algorithm = *a;
+  }
+  return {};
+}
+
+Result<Shape> parse_line(const json& v, std::string_view path) {
+  if (auto s = check_keys(v, path, {"type", "from", "to", "color", "algorithm"}, "a line"); !s)
+    return s.error();
+  LineShape line;
+  auto from = require(v, path, "from");
+  if (!from) return from.error();
+  auto to = require(v, path, "to");
+  if (!to) return to.error();
+  auto p = get_integer_point(**from, join(path, "from"));
+  if (!p) return p.error();
+  line.from = *p;
+  p = get_integer_point(**to, join(path, "to"));
+  if (!p) return p.error();
+  line.to = *p;
+  if (auto s = read_color(v, path, line.color); !s) return s.error();
+  if (auto s = read_line_algorithm(v, path, line.algorithm); !s) return s.error();
+  return Shape{std::move(line)};
+}
+
+Result<Shape> parse_polyline(const json& v, std::string_view path) {
+  if (auto s =
+          check_keys(v, path, {"type", "points", "closed", "color", "algorithm"}, "a polyline");
+      !s)
+    return s.error();
+  PolylineShape polyline;
+  auto points = require(v, path, "points");
+  if (!points) return points.error();
+  const std::string points_path = join(path, "points");
+  auto list = get_points<Point2i>(**points, points_path, get_integer_point);
+  if (!list) return list.error();
+  if (list->empty()) return fail(points_path, "a polyline needs at least 1 point, got none");
+  polyline.points = std::move(*list);
+  if (const json* closed = find(v, "closed")) {
+    auto b = get_bool(*closed, join(path, "closed"));
+    if (!b) return b.error();
+    polyline.closed = *b;
+  }
+  if (auto s = read_color(v, path, polyline.color); !s) return s.error();
+  if (auto s = read_line_algorithm(v, path, polyline.algorithm); !s) return s.error();
+  return Shape{std::move(polyline)};
+}
+
+Result<Shape> parse_polygon(const json& v, std::string_view path) {
+  if (auto s =
+          check_keys(v, path, {"type", "points", "color", "fill_rule", "algorithm"}, "a polygon");
+      !s)
+    return s.error();
+  PolygonShape polygon;
+  auto points = require(v, path, "points");
+  if (!points) return points.error();
+  const std::string points_path = join(path, "points");
+  auto list = get_points<Point2d>(**points, points_path, get_point);
+  if (!list) return list.error();
+  if (list->size() < 3)
+    return fail(points_path,
+                "a polygon needs at least 3 points, got " + std::to_string(list->size()));
+  polygon.points = std::move(*list);
+  if (auto s = read_color(v, path, polygon.color); !s) return s.error();
+  if (const json* rule = find(v, "fill_rule")) {
+    auto r = get_name(*rule, join(path, "fill_rule"), "fill rule", kFillRules, kFillRuleNames);
+    if (!r) return r.error();
+    polygon.fill_rule = *r;
+  }
+  if (const json* algorithm = find(v, "algorithm")) {
+    const std::string algorithm_path = join(path, "algorithm");
+    auto a = get_name(*algorithm, algorithm_path, "polygon algorithm", kPolygonAlgorithms,
+                      kPolygonAlgorithmNames);
+    if (!a) return a.error();
+    if (*a == PolygonAlgorithm::half_space)
+      return fail(algorithm_path,
+                  "the half-space rasterizer is not available in this version of rastrum "
+                  "(use \"scanline\")");
+    polygon.algorithm = *a;
+  }
+  return Shape{std::move(polygon)};
+}
+
+// Shape types of the format that this version reads but cannot draw yet.
+const Keys kLaterShapeTypes = {"flood_fill", "boundary_fill", "clip", "group", "ifs"};
+const Keys kShapeTypes = {"line", "polyline", "polygon"};
+
+Result<Shape> parse_shape(const json& v, std::string_view path) {
+  if (!v.is_object()) return expected(path, "a shape object with a \"type\"", v);
+  auto type = require(v, path, "type");
+  if (!type) return type.error();
+  const std::string type_path = join(path, "type");
+  if (!(*type)->is_string()) return expected(type_path, "a string", **type);
+  const auto& name = (*type)->get_ref<const std::string&>();
+  if (name == "line") return parse_line(v, path);
+  if (name == "polyline") return parse_polyline(v, path);
+  if (name == "polygon") return parse_polygon(v, path);
+  for (std::string_view later : kLaterShapeTypes)
+    if (later == name)
+      return fail(type_path, "this version of rastrum does not render " + quote(name) +
+                                 " shapes yet (it renders " + list_names(kShapeTypes) + ")");
+  std::string message = "unknown shape type " + quote(name);
+  if (auto hint = detail::closest_match(name, {"line", "polyline", "polygon", "flood_fill",
+                                               "boundary_fill", "clip", "group", "ifs"}))
+    message += " (did you mean " + quote(*hint) + "?)";
+  else
+    message += " (expected " + list_names(kShapeTypes) + ")";
+  return fail(type_path, message);
+}
+
+Result<Canvas> parse_canvas(const json& v, std::string_view path) {
+  if (!v.is_object()) return expected(path, "an object like {\"width\": 256, \"height\": 256}", v);
+  if (auto s = check_keys(v, path, {"width", "height", "background"}, "the canvas"); !s)
+    return s.error();
+  Canvas canvas;
+  auto width = require(v, path, "width");
+  if (!width) return width.error();
+  auto height = require(v, path, "height");
+  if (!height) return height.error();
+  // Checked here, before any pixel is allocated.
+  auto w = get_integer(**width, join(path, "width"), 1, kMaxImageSide);
+  if (!w) return w.error();
+  auto h = get_integer(**height, join(path, "height"), 1, kMaxImageSide);
+  if (!h) return h.error();
+  canvas.width = int(*w);
+  canvas.height = int(*h);
+  if (const json* background = find(v, "background")) {
+    auto c = get_color(*background, join(path, "background"));
+    if (!c) return c.error();
+    canvas.background = *c;
+  }
+  return canvas;
+}
+
+Result<Scene> parse_document(const json& root) {
+  if (!root.is_object()) return expected("", "a scene object with \"canvas\" and \"shapes\"", root);
+  if (auto s = check_keys(root, "", {"canvas", "shapes"}, "a scene"); !s) return s.error();
+  Scene scene;
+  auto canvas_value = require(root, "", "canvas");
+  if (!canvas_value) return canvas_value.error();
+  auto canvas = parse_canvas(**canvas_value, "canvas");
+  if (!canvas) return canvas.error();
+  scene.canvas = *canvas;
+  if (const json* shapes = find(root, "shapes")) {
+    if (!shapes->is_array()) return expected("shapes", "an array of shapes", *shapes);
+    scene.shapes.reserve(shapes->size());
+    for (std::size_t i = 0; i < shapes->size(); ++i) {
+      auto shape = parse_shape((*shapes)[i], index("shapes", i));
+      if (!shape) return shape.error();
+      scene.shapes.push_back(std::move(*shape));
+    }
+  }
+  return scene;
+}
+
+// Follows the parser's events to know the path of the value being read, which the JSON
+// library's own messages lack, and to catch duplicate keys (which it would silently merge,
+// keeping the last).
+class PathTracker {
+ public:
+  bool on_event(json::parse_event_t event, const json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+        frames_.push_back({true, 0, {}, {}});
+        break;
+      case json::parse_event_t::array_start:
+        frames_.push_back({false, 0, {}, {}});
+        break;
+      case json::parse_event_t::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second && !duplicate_)
+          duplicate_ = fail(path(frames_.size() - 1), "duplicate key " + quote(f.key));
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        frames_.pop_back();
+        advance();
+        break;
+      case json::parse_event_t::value:
+        advance();
+        break;
+    }
+    return true;
+  }
+
+  // The path of the value the parser is reading now.
+  std::string current_path() const { return path(frames_.size()); }
+  const std::optional<Error>& duplicate() const { return duplicate_; }
+
+ private:
+  struct Frame {
+    bool object;
+    std::size_t index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  void advance() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+  }
+  // The path of the container at depth `depth` (0 is the document itself).
+  std::string path(std::size_t depth) const {
+    std::string out;
+    for (std::size_t d = 0; d < depth; ++d)
+      out = frames_[d].object ? join(out, frames_[d].key) : index(out, frames_[d].index);
+    return out;
+  }
+
+  std::vector<Frame> frames_;
+  std::optional<Error> duplicate_;
+};
+
+// "[json.exception.parse_error.101] parse error at line 1, column 4: syntax error ..." to
+// "line 1, column 4: invalid JSON: syntax error ...".
+std::string parse_error_message(const std::string& what) {
+  const std::string marker = "parse error at ";
+  const std::size_t at = what.find(marker);
+  const std::size_t colon = at == std::string::npos ? at : what.find(": ", at);
+  if (colon == std::string::npos) return "invalid JSON: " + what;
+  const std::size_t start = at + marker.size();
+  return what.substr(start, colon - start) + ": invalid JSON: " + what.substr(colon + 2);
+}
+
+}  // namespace
+
+Result<Scene> parse_scene(std::string_view text, std::string_view source_name) {
+  const std::string prefix = std::string(source_name) + ": ";
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    return make_error(prefix + "empty input: expected a JSON scene object");
+  PathTracker tracker;
+  json root;
+  try {
+    root = json::parse(
+        text.begin(), text.end(),
+        [&tracker](int, json::parse_event_t event, json& parsed) {
+          return tracker.on_event(event, parsed);
+        },
+        /*allow_exceptions=*/true, /*ignore_comments=*/false);
+  } catch (const json::parse_error& e) {
+    return make_error(prefix + parse_error_message(e.what()));
+  } catch (const json::out_of_range& e) {
+    // Number literals beyond the range of a double (1e999) are reported here.
+    std::string what = e.what();
+    const std::size_t quote = what.find('\'');
+    std::string literal = quote == std::string::npos ? "" : what.substr(quote);
+    if (!literal.empty() && literal.back() == '\'') literal = literal.substr(1, literal.size() - 2);
+    std::string path = tracker.current_path();
+    std::string message = "the number " + literal + " is too large (beyond the range of a double)";
+    return make_error(prefix + (path.empty() ? message : path + ": " + message));
+  } catch (const json::exception& e) {
+    return make_error(prefix + "invalid JSON: " + e.what());
+  }
+  if (tracker.duplicate()) return make_error(prefix + tracker.duplicate()->message);
+  auto scene = parse_document(root);
+  if (!scene) return make_error(prefix + scene.error().message);
+  return scene;
+}
+
+}  // namespace rastrum::scene
