@@ -1,0 +1,116 @@
+// rastrum render [SCENE.json] [-o OUT.png]
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "progress.hpp"
+#include "rastrum/io/png.hpp"
+#include "rastrum/scene/scene.hpp"
+#include "rastrum/scene/showcase.hpp"
+
+namespace rastrum::cli {
+namespace {
+
+struct RenderArgs {
+  std::string scene;
+  std::string output;
+};
+
+constexpr const char* kShowcaseOutput = "showcase.png";
+
+// SCENE.json -> SCENE.png beside it; a name without ".json" gets ".png" added.
+std::string default_output(const std::string& scene) {
+  std::string out = scene;
+  const std::string_view ext = ".json";
+  if (out.size() > ext.size()) {
+    std::string tail = out.substr(out.size() - ext.size());
+    for (char& c : tail)
+      c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    if (tail == ext) out.resize(out.size() - ext.size());
+  }
+  return out + ".png";
+}
+
+int fail(int status, const std::string& message) {
+  std::fprintf(stderr, "%s\n", message.c_str());
+  return status;
+}
+
+int run_render(const RenderArgs& args) {
+  const bool showcase = args.scene.empty();
+  const bool from_stdin = args.scene == "-";
+  std::string output = args.output;
+  if (output.empty()) {
+    if (showcase)
+      output = kShowcaseOutput;
+    else if (from_stdin)
+      output = "-";
+    else
+      output = default_output(args.scene);
+  }
+  // Checked before any work: PNG bytes on a terminal are never what anyone wants.
+  if (output == "-" && ::isatty(STDOUT_FILENO) == 1)
+    return fail(kExitInvalid,
+                "rastrum: refusing to write PNG data to a terminal; redirect standard "
+                "output or use -o FILE");
+
+  scene::Scene scene;
+  if (showcase) {
+    scene = scene::showcase_scene();
+  } else {
+    const std::string source = from_stdin ? "<stdin>" : args.scene;
+    if (!from_stdin) {
+      std::error_code ec;
+      const auto status = std::filesystem::status(args.scene, ec);
+      if (!std::filesystem::exists(status)) return fail(kExitInvalid, source + ": no such file");
+      if (std::filesystem::is_directory(status))
+        return fail(kExitInvalid, source + ": is a directory, not a scene file");
+    }
+    auto bytes = io::read_file(args.scene);
+    if (!bytes) return fail(kExitFailure, "rastrum: cannot read " + bytes.error().message);
+    const std::string_view text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
+    auto parsed = scene::parse_scene(text, source);
+    if (!parsed) return fail(kExitInvalid, parsed.error().message);
+    scene = std::move(*parsed);
+  }
+
+  ProgressBar bar("rendering");
+  scene::RenderOptions options;
+  options.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
+  auto image = scene::render_scene(scene, options);
+  bar.finish();
+  if (!image) return fail(kExitFailure, "rastrum: cannot render: " + image.error().message);
+
+  auto png = io::encode_png(*image);
+  if (!png) return fail(kExitFailure, "rastrum: " + png.error().message);
+  if (auto written = io::write_file_atomic(output, *png); !written)
+    return fail(kExitFailure, "rastrum: cannot write " + written.message());
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& program) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* app = program.add_subcommand("render",
+                                         "Render a JSON scene file to a PNG image. With no SCENE, "
+                                         "render the built-in showcase poster to showcase.png.");
+  app->add_option("scene", args->scene,
+                  "Scene file; '-' reads standard input. Omit it for the showcase.");
+  app->add_option("-o,--output", args->output,
+                  "Output PNG; '-' writes standard output. Default: SCENE with .json "
+                  "replaced by .png, showcase.png for the showcase, standard output when "
+                  "SCENE is '-'.");
+  app->footer(
+      "Exit status: 0 success, 2 invalid scene or usage (one line on standard error), 1 any "
+      "other failure. On error nothing is written and an existing output file is kept.");
+  return {app, [args] { return run_render(*args); }};
+}
+
+}  // namespace rastrum::cli
