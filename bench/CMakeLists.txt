@@ -12,28 +12,38 @@ add_executable(rastrum_bench main.cpp bench_raster.cpp)
 target_link_libraries(rastrum_bench PRIVATE rastrum::rastrum benchmark::benchmark)
 rastrum_warnings(rastrum_bench)
 
+# Each anchor can be switched off, to build (and test) the binary without it.
+option(RASTRUM_BENCH_WITH_OPENCV "Use OpenCV as a benchmark anchor when it is found" ON)
+option(RASTRUM_BENCH_WITH_CAIRO "Use cairo as a benchmark anchor when it is found" ON)
+
 # OpenCV (imgproc): Debian ships no CMake package for it, so find the pieces by hand.
-find_path(RASTRUM_OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4)
-find_library(RASTRUM_OPENCV_IMGPROC_LIBRARY opencv_imgproc)
-find_library(RASTRUM_OPENCV_CORE_LIBRARY opencv_core)
-if(RASTRUM_OPENCV_INCLUDE_DIR AND RASTRUM_OPENCV_IMGPROC_LIBRARY AND RASTRUM_OPENCV_CORE_LIBRARY)
+if(RASTRUM_BENCH_WITH_OPENCV)
+  find_path(RASTRUM_OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4)
+  find_library(RASTRUM_OPENCV_IMGPROC_LIBRARY opencv_imgproc)
+  find_library(RASTRUM_OPENCV_CORE_LIBRARY opencv_core)
+endif()
+if(RASTRUM_BENCH_WITH_OPENCV AND RASTRUM_OPENCV_INCLUDE_DIR AND RASTRUM_OPENCV_IMGPROC_LIBRARY
+   AND RASTRUM_OPENCV_CORE_LIBRARY)
   target_include_directories(rastrum_bench SYSTEM PRIVATE ${RASTRUM_OPENCV_INCLUDE_DIR})
   target_link_libraries(rastrum_bench PRIVATE ${RASTRUM_OPENCV_IMGPROC_LIBRARY}
                                               ${RASTRUM_OPENCV_CORE_LIBRARY})
   target_compile_definitions(rastrum_bench PRIVATE RASTRUM_HAVE_OPENCV)
   message(STATUS "rastrum_bench: OpenCV anchor: ${RASTRUM_OPENCV_IMGPROC_LIBRARY}")
 else()
-  message(STATUS "rastrum_bench: OpenCV imgproc not found, built without the OpenCV anchor")
+  message(STATUS "rastrum_bench: OpenCV imgproc not found or switched off, "
+                 "built without the OpenCV anchor")
 endif()
 
 # cairo
-pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
-if(CAIRO_FOUND)
+if(RASTRUM_BENCH_WITH_CAIRO)
+  pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
+endif()
+if(RASTRUM_BENCH_WITH_CAIRO AND CAIRO_FOUND)
   target_link_libraries(rastrum_bench PRIVATE PkgConfig::CAIRO)
   target_compile_definitions(rastrum_bench PRIVATE RASTRUM_HAVE_CAIRO)
   message(STATUS "rastrum_bench: cairo anchor: cairo ${CAIRO_VERSION}")
 else()
-  message(STATUS "rastrum_bench: cairo not found, built without the cairo anchor")
+  message(STATUS "rastrum_bench: cairo not found or switched off, built without the cairo anchor")
 endif()
 
 # One iteration of every benchmark, each drawing checked: seconds, for CI.

@@ -413,14 +413,14 @@ void register_raster_cases() {
   add_case(w4_workload(), "opencv", make<OpenCvPolygon>);
   note_anchor(std::string("opencv: OpenCV ") + CV_VERSION + " imgproc (cv::line, cv::fillPoly)");
 #else
-  note_anchor("opencv: NOT BUILT (OpenCV imgproc not found at configure time)");
+  note_anchor("opencv: NOT BUILT (OpenCV imgproc not found or switched off at configure time)");
 #endif
 #ifdef RASTRUM_HAVE_CAIRO
   add_case(w4_workload(), "cairo", make<CairoPolygon>);
   note_anchor(std::string("cairo: cairo ") + cairo_version_string() +
               " (ARGB32 image surface, CAIRO_ANTIALIAS_NONE)");
 #else
-  note_anchor("cairo: NOT BUILT (cairo not found at configure time)");
+  note_anchor("cairo: NOT BUILT (cairo not found or switched off at configure time)");
 #endif
 }
 

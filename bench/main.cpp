@@ -116,13 +116,19 @@ void print_ratio_table(const CollectingReporter& rep) {
       "\nrastrum vs anchors (%s; same run; ratio = rastrum's speed / the anchor's, "
       ">1 means rastrum is faster)\n",
       g_smoke ? "smoke mode: one iteration each, NOT a measurement" : "median of the repetitions");
+  bool any_anchor = false;
+  for (const auto& c : cases())
+    any_anchor |= c->library != "rastrum";
+  if (!any_anchor) std::printf("no anchor was built, so there are no ratios\n");
   for (const Workload* w : workloads) {
     const auto* mine = rep.find(w->id + "/rastrum");
     for (const auto& c : cases()) {
       if (c->workload != w || c->library == "rastrum") continue;
       const auto* theirs = rep.find(w->id + "/" + c->library);
+      if (!mine && !theirs) continue;  // neither ran (--benchmark_filter)
       if (!mine || !theirs) {
-        std::printf("%-12s rastrum vs %s: no result\n", w->title.c_str(), c->library.c_str());
+        std::printf("%-12s rastrum vs %s: no result for %s (failed or filtered out)\n",
+                    w->title.c_str(), c->library.c_str(), mine ? c->library.c_str() : "rastrum");
         continue;
       }
       const Metric& m = w->metrics.front();
@@ -144,6 +150,10 @@ void print_ratio_table(const CollectingReporter& rep) {
   std::printf("\ncoverage (pixels not black after the run; sampling rules differ):\n");
   for (const Workload* w : workloads) {
     std::string line = w->title + ":";
+    bool any = false;
+    for (const auto& c : cases())
+      any |= c->workload == w && rep.find(w->id + "/" + c->library);
+    if (!any) continue;
     for (const auto& c : cases()) {
       if (c->workload != w) continue;
       const auto* r = rep.find(w->id + "/" + c->library);
