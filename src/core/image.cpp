@@ -1,6 +1,7 @@
 #include "rastrum/core/image.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 namespace rastrum {

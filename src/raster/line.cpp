@@ -90,6 +90,18 @@ MidpointWalk plan_midpoint(const Canonical& c) {
     }
     return w;
   }
+  const i64 v_end = c.v0 + c.vsign * c.adv;
+  if (c.u0 >= c.umin && c.u0 + c.du <= c.umax && std::min(c.v0, v_end) >= c.vmin &&
+      std::max(c.v0, v_end) <= c.vmax) {
+    // Entirely visible (the common case): no clipping arithmetic.
+    const i64 bias = c.vsign > 0 ? c.du - 1 : c.du;
+    w.k_begin = c.draw_first ? 0 : 1;
+    w.k_end = c.draw_last ? c.du : c.du - 1;
+    const i64 n0 = 2 * c.adv * w.k_begin + bias;
+    w.q = n0 / (2 * c.du);
+    w.r = n0 % (2 * c.du);
+    return w;
+  }
   const i128 two_du = 2 * i128(c.du), two_adv = 2 * i128(c.adv);
   // Ties toward the smaller minor coordinate: in reflected form that is the larger q.
   const i128 bias = c.vsign > 0 ? c.du - 1 : c.du;

@@ -8,22 +8,26 @@
 //   (i - xl)(yh - yl) - (j - yl)(xh - xl)   (yh > yl),
 // a 2D orientation test on doubles.
 //
-// Fast path: x is stepped incrementally, x += inc with inc = fl(dx / dy) (one division per
-// edge, none per scanline), and each active edge carries a bound `err` with
-// |x - X(j)| <= err. With u = 2^-53, s = fl(j_first - yl), X_b = max(|xl|, |xh|) and n
-// the number of steps the edge makes in the clip rectangle,
-//   err = 4u ((n + 2)(X_b + |inc|) + 2 |s inc|)
-// covers the rounding of inc (relative error <= 3u + O(u^2)), of the start value, of every
-// addition (each <= u |x|, and |x| stays near [xl, xh]), and of forming x -/+ err; the
-// derivation is in docs/polygons.md. When [x - err, x + err] holds no integer, c follows
-// from x alone; otherwise the exact predicate decides (detail::sign_of_product_difference).
-// Cost: two adds, a compare and a truncation per crossing; the exact test runs only where
-// a crossing is within ~1e-9 pixel of a sample point, which for generic real coordinates
-// is almost never and for integer-aligned vertical edges is every row (then the cheap
-// exact-double stage of the predicate settles it).
+// Fast path: each active edge steps x incrementally in 32.32 fixed point (x += inc, one
+// integer add per scanline; one division per edge, none per scanline) and carries a
+// proven bound E on |x - X(j)|, in the same units. The start value comes from doubles
+// (error <= 4u (2 (X_b + |inc|) + 2 |s inc|), u = 2^-53, X_b = max(|xl|, |xh|),
+// s = j_first - yl), rounding it and inc to fixed point adds 2^-33 each, and every step
+// adds at most 2^-33 + 3u |inc| more; E is that sum over the edge's steps, rounded up
+// (docs/polygons.md has the derivation). When no integer lies in (x - E, x + E], c
+// follows from x with two shifts and a compare; otherwise the exact predicate decides
+// (detail::sign_of_product_difference: exact doubles where provably exact, else GMP).
+// Edges entirely left or right of the clip rectangle get a constant crossing; edges
+// whose coordinates or slope exceed the fixed-point range (|x| >= 2^30, |inc| >= 2^30)
+// are decided exactly on every scanline, by binary search over the row.
+// Cost: about 30 instructions per edge and scanline; the exact test runs only where a
+// crossing is within E (~1e-8 pixel) of a sample point, which for generic coordinates is
+// almost never and for integer-aligned edges is common (then the cheap exact-double stage
+// settles it).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -45,19 +49,26 @@ struct Edge {
   int j_first, j_last;    // scanlines in the clip rectangle, inclusive
 };
 
+// Fixed point: 32 fractional bits.
+constexpr int kFractionBits = 32;
+constexpr double kFixedOne = 0x1p32;
+constexpr std::int64_t kFixedCeil = (std::int64_t(1) << kFractionBits) - 1;
+// An error bound that sends every crossing of the edge to the exact path.
+constexpr std::int64_t kExactOnly = std::int64_t(1) << 61;
+constexpr double kFixedRange = 0x1p30;  // |x| and |inc| limits of the fixed-point path
+
 struct ActiveEdge {
-  double x;    // crossing at the current scanline (floating point)
-  double inc;  // x step per scanline
-  double err;  // bound on |x - X(j)| over the edge's whole life
+  std::int64_t x;    // crossing at the current scanline, 32.32 fixed point
+  std::int64_t inc;  // x step per scanline
+  std::int64_t err;  // bound on |x - X(j)| over the edge's life, or kExactOnly
   int j_last;
-  int edge;  // index into the edge list, for the exact predicate
-  std::int8_t dir;
-  bool exact_only;  // the fast path is unusable (overflow) or switched off
+  int edge_dir;  // edge index * 2, plus 1 for an upward edge
 };
+static_assert(sizeof(ActiveEdge) == 32);
 
 struct Crossing {
   int c;
-  int dir;
+  int up;  // 1 for an upward edge, 0 for a downward one
 };
 
 int ceil_small(double v) {  // v within int range
@@ -122,17 +133,15 @@ class Scanner {
   template <class Sink>
   void run(Sink&& sink) {
     build_edge_table();
-    std::vector<std::uint32_t> incoming;
     for (int j = y_begin_; j < y_end_; ++j) {
       if (active_.empty() && next_edge_ == order_.size()) break;
       restore_order();
-      incoming.clear();
+      incoming_.clear();
       while (next_edge_ < order_.size() && edges_[order_[next_edge_]].j_first == j) {
-        incoming.push_back(activate(order_[next_edge_++], j));
+        incoming_.push_back(activate(order_[next_edge_++], j));
       }
-      if (!incoming.empty()) merge_incoming(incoming);
-      if (active_.empty()) continue;
-      compute_crossings(j);
+      if (active_.empty() && incoming_.empty()) continue;
+      step_scanline(j);
       emit_spans(j, sink);
     }
   }
@@ -152,136 +161,157 @@ class Scanner {
     }
   }
 
-  std::uint32_t activate(std::uint32_t edge_index, int j) {
+  ActiveEdge activate(std::uint32_t edge_index, int j) const {
     const Edge& e = edges_[edge_index];
     ActiveEdge a{};
     a.j_last = e.j_last;
-    a.edge = int(edge_index);
-    a.dir = std::int8_t(e.dir);
-    const double inc = (e.xh - e.xl) / (e.yh - e.yl);
-    const double s = double(j) - e.yl;
-    const double x = e.xl + s * inc;
-    const double steps = double(e.j_last - e.j_first);
-    const double x_bound = std::max(std::fabs(e.xl), std::fabs(e.xh));
-    const double err =
-        4 * kUnitRoundoff * ((steps + 2) * (x_bound + std::fabs(inc)) + 2 * std::fabs(s * inc));
-    a.exact_only =
-        options_.exact_only || !std::isfinite(inc) || !std::isfinite(x) || !std::isfinite(err);
-    a.x = a.exact_only ? 0 : x;
-    a.inc = a.exact_only ? 0 : inc;
-    a.err = a.exact_only ? 0 : err;
-    std::uint32_t slot;
-    if (!free_slots_.empty()) {
-      slot = free_slots_.back();
-      free_slots_.pop_back();
-      pool_[slot] = a;
+    a.edge_dir = int(edge_index) * 2 + (e.dir > 0);
+    auto fixed = [](double v) { return std::int64_t(std::nearbyint(v * kFixedOne)); };
+    if (options_.exact_only) {
+      a.err = kExactOnly;
+    } else if (std::max(e.xl, e.xh) <= double(x_begin_)) {
+      a.x = fixed(x_begin_);  // X <= x_begin: the crossing clamps to the left column
+    } else if (std::min(e.xl, e.xh) > double(x_end_) - 1) {
+      a.x = fixed(x_end_);  // X > x_end - 1: it clamps to x_end
     } else {
-      slot = std::uint32_t(pool_.size());
-      pool_.push_back(a);
+      const double inc = (e.xh - e.xl) / (e.yh - e.yl);
+      const double s = double(j) - e.yl;
+      const double x = e.xl + s * inc;
+      const double x_bound = std::max(std::fabs(e.xl), std::fabs(e.xh));
+      const double steps = double(e.j_last - e.j_first);
+      // Start error (doubles), fixed-point rounding of x and of inc, and the per-step
+      // error of inc; then a margin for the rounding of this very formula.
+      const double start =
+          4 * kUnitRoundoff * (2 * (x_bound + std::fabs(inc)) + 2 * std::fabs(s * inc));
+      const double per_step = 0x1p-33 + 4 * kUnitRoundoff * std::fabs(inc);
+      const double bound = (start + 0x1p-33 + (steps + 1) * per_step) * (1 + 0x1p-20);
+      if (x_bound < kFixedRange && std::fabs(inc) < kFixedRange && std::fabs(x) < kFixedRange &&
+          bound < 0.25) {
+        a.x = fixed(x);
+        a.inc = fixed(inc);
+        a.err = std::int64_t(std::ceil(bound * kFixedOne)) + 2;
+      } else {
+        a.err = kExactOnly;
+      }
     }
-    return slot;
+    return a;
   }
 
   // After stepping, edges that cross each other (self-intersections) swap places: an
-  // insertion sort restores the order by x, in linear time when nothing moved.
+  // insertion sort restores the order by x. step_scanline() notices whether any pair is
+  // out of order, so a simple polygon never pays for this pass.
   void restore_order() {
+    if (!out_of_order_) return;
+    out_of_order_ = false;
     for (std::size_t k = 1; k < active_.size(); ++k) {
-      std::uint32_t id = active_[k];
-      double x = pool_[id].x;
+      ActiveEdge e = active_[k];
       std::size_t m = k;
-      while (m > 0 && pool_[active_[m - 1]].x > x) {
+      while (m > 0 && active_[m - 1].x > e.x) {
         active_[m] = active_[m - 1];
         --m;
       }
-      active_[m] = id;
+      active_[m] = e;
     }
   }
 
-  void merge_incoming(std::vector<std::uint32_t>& incoming) {
-    auto by_x = [this](std::uint32_t a, std::uint32_t b) { return pool_[a].x < pool_[b].x; };
-    std::sort(incoming.begin(), incoming.end(), by_x);
-    std::size_t old_size = active_.size();
-    active_.resize(old_size + incoming.size());
-    // Merge from the back so that only the tail after the first insertion moves.
-    std::size_t a = old_size, b = incoming.size(), out = active_.size();
-    while (b > 0) {
-      if (a > 0 && by_x(incoming[b - 1], active_[a - 1])) {
-        active_[--out] = active_[--a];
-      } else {
-        active_[--out] = incoming[--b];
-      }
-    }
-  }
+  // One pass per scanline over the active edge list (sorted by x) merged with the edges
+  // that start on this scanline (sorted likewise): each edge's crossing c, then its step
+  // to the next scanline, written to the next list unless the edge ends here. Merging
+  // during the pass keeps the list sorted without moving it. Crossings are not clamped
+  // here; emit_spans() clamps the spans.
+  void step_scanline(int j) {
+    std::sort(incoming_.begin(), incoming_.end(),
+              [](const ActiveEdge& a, const ActiveEdge& b) { return a.x < b.x; });
+    const std::size_t n = active_.size() + incoming_.size();
+    crossings_.resize(n);
+    next_.resize(n);
+    Crossing* out = crossings_.data();
+    ActiveEdge* next = next_.data();
+    std::int64_t previous_x = std::numeric_limits<std::int64_t>::min();
+    std::int64_t previous_c = std::numeric_limits<std::int64_t>::min();
+    bool order_broken = false, unsorted = false;
 
-  // One pass over the active edge list: each edge's crossing c (clamped to the clip
-  // columns), then the step to the next scanline or the edge's removal.
-  void compute_crossings(int j) {
-    crossings_.resize(active_.size());
-    const double xb = double(x_begin_), xe = double(x_end_);
-    bool sorted = true;
-    int previous = std::numeric_limits<int>::min();
-    std::size_t kept = 0;
-    for (std::size_t k = 0; k < active_.size(); ++k) {
-      const std::uint32_t id = active_[k];
-      ActiveEdge& a = pool_[id];
-      int c;
-      if (a.exact_only) {
-        c = exact_ceiling(edges_[std::size_t(a.edge)], j, x_begin_, x_end_, stats_);
-      } else {
-        const double lo = a.x - a.err, hi = a.x + a.err;
-        if (hi <= xb) {
-          c = x_begin_;
-        } else if (lo > xe - 1) {
-          c = x_end_;
-        } else {
-          const int cl = ceil_small(std::max(lo, xb - 1));
-          const int ch = ceil_small(std::min(hi, xe));
-          if (cl == ch) {
-            c = cl;
-          } else {
-            c = exact_ceiling(edges_[std::size_t(a.edge)], j, std::max(cl, x_begin_),
-                              std::min(ch, x_end_), stats_);
-          }
-          c = std::clamp(c, x_begin_, x_end_);
-        }
+    auto process = [&](const ActiveEdge& a) {
+      // X(j) lies in [x - err, x + err]; when no integer is in it above ceil(x - err),
+      // that is the crossing's ceiling.
+      std::int64_t c = (a.x - a.err + kFixedCeil) >> kFractionBits;
+      if (a.x + a.err > (c << kFractionBits)) [[unlikely]] {
+        c = slow_ceiling(a, j);
       }
-      sorted &= c >= previous;
-      previous = c;
-      crossings_[k] = {c, a.dir};
-      if (a.j_last == j) {
-        free_slots_.push_back(id);
-      } else {
-        a.x += a.inc;
-        active_[kept++] = id;
+      unsorted |= c < previous_c;
+      previous_c = c;
+      *out++ = {int(c), a.edge_dir & 1};
+      if (a.j_last != j) {
+        const std::int64_t x = a.x + a.inc;
+        *next = a;  // a whole-struct copy compiles to two vector moves
+        next->x = x;
+        ++next;
+        order_broken |= x < previous_x;
+        previous_x = x;
       }
+    };
+
+    const ActiveEdge* cur = active_.data();
+    const ActiveEdge* const cur_end = cur + active_.size();
+    for (const ActiveEdge& in : incoming_) {
+      const ActiveEdge* run_end = cur;
+      while (run_end != cur_end && run_end->x <= in.x)
+        ++run_end;
+      for (; cur != run_end; ++cur)
+        process(*cur);
+      process(in);
     }
-    if (stats_) stats_->crossings += crossings_.size();
-    active_.resize(kept);
-    if (!sorted) {
-      // Float order and exact order disagree only for crossings within err of each other.
+    for (; cur != cur_end; ++cur)
+      process(*cur);
+
+    if (stats_) stats_->crossings += n;
+    next_.resize(std::size_t(next - next_.data()));
+    std::swap(active_, next_);
+    out_of_order_ = order_broken;
+    // Fixed-point order and exact order disagree only for crossings within err of each
+    // other.
+    if (unsorted) {
       std::sort(crossings_.begin(), crossings_.end(),
                 [](Crossing a, Crossing b) { return a.c < b.c; });
     }
   }
 
+  // The crossing's ceiling, clamped to [x_begin_, x_end_], by the exact predicate.
+  int slow_ceiling(const ActiveEdge& a, int j) {
+    const Edge& e = edges_[std::size_t(a.edge_dir >> 1)];
+    if (a.err == kExactOnly) return exact_ceiling(e, j, x_begin_, x_end_, stats_);
+    // ceil(X) lies in [ceil(x - err), ceil(x + err)].
+    const std::int64_t lo = (a.x - a.err + kFixedCeil) >> kFractionBits;
+    const std::int64_t hi = (a.x + a.err + kFixedCeil) >> kFractionBits;
+    const int cl = int(std::clamp<std::int64_t>(lo, x_begin_, x_end_));
+    const int ch = int(std::clamp<std::int64_t>(hi, x_begin_, x_end_));
+    return exact_ceiling(e, j, cl, ch, stats_);
+  }
+
   template <class Sink>
   void emit_spans(int j, Sink& sink) {
     const std::size_t n = crossings_.size();
+    const Crossing* cr = crossings_.data();
+    const int x_begin = x_begin_, x_end = x_end_;
+    auto emit = [&](int x0, int x1) {
+      x0 = std::max(x0, x_begin);
+      x1 = std::min(x1, x_end);
+      if (x0 < x1) sink(j, x0, x1);
+    };
     if (options_.rule == FillRule::even_odd) {
-      for (std::size_t k = 0; k + 1 < n; k += 2) {
-        if (crossings_[k].c < crossings_[k + 1].c) sink(j, crossings_[k].c, crossings_[k + 1].c);
-      }
+      for (std::size_t k = 0; k + 1 < n; k += 2)
+        emit(cr[k].c, cr[k + 1].c);
       return;
     }
     int winding = 0;
     int start = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const int before = winding;
-      winding += crossings_[k].dir;
-      if (before == 0 && winding != 0) {
-        start = crossings_[k].c;
-      } else if (before != 0 && winding == 0 && start < crossings_[k].c) {
-        sink(j, start, crossings_[k].c);
+      winding += 2 * cr[k].up - 1;
+      if (before == 0) {
+        start = cr[k].c;
+      } else if (winding == 0) {
+        emit(start, cr[k].c);
       }
     }
   }
@@ -290,12 +320,13 @@ class Scanner {
   PolygonOptions options_;
   ScanStats* stats_;
   std::vector<Edge> edges_;
-  std::vector<std::uint32_t> order_;  // edge indices sorted by first scanline
+  std::vector<std::uint32_t> order_;  // the edge table: edge indices by first scanline
   std::size_t next_edge_ = 0;
-  std::vector<ActiveEdge> pool_;
-  std::vector<std::uint32_t> free_slots_;
-  std::vector<std::uint32_t> active_;  // the active edge list: pool slots sorted by x
+  std::vector<ActiveEdge> active_;  // the active edge list, sorted by x
+  std::vector<ActiveEdge> next_;    // the list being built for the next scanline
+  std::vector<ActiveEdge> incoming_;
   std::vector<Crossing> crossings_;
+  bool out_of_order_ = false;
 };
 
 Status check_clip(PixelRect clip) {
@@ -355,7 +386,9 @@ Status fill_polygon(Image& image, std::span<const Contour> contours, Rgba8 color
     return scan(
         contours, image.bounds(), options,
         [&](int j, int x0, int x1) {
-          std::fill(image.row(j).begin() + x0, image.row(j).begin() + x1, color);
+          Rgba8* row = image.row(j).data();
+          for (int i = x0; i < x1; ++i)
+            row[i] = color;
         },
         stats);
   }
