@@ -1,0 +1,122 @@
+// The showcase poster: it renders, its panels stay in their areas, it exercises every
+// capability the scene module has, and the tiling panel really has no gaps or overlaps.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <type_traits>
+#include <variant>
+
+#include "rastrum/scene/showcase.hpp"
+
+namespace rastrum::scene {
+namespace {
+
+TEST(SceneShowcase, Renders) {
+  const Scene scene = showcase_scene();
+  EXPECT_EQ(scene.canvas.width, kShowcaseWidth);
+  EXPECT_EQ(scene.canvas.height, kShowcaseHeight);
+  auto image = render_scene(scene);
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  auto again = render_scene(showcase_scene());
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(*image, *again);
+}
+
+TEST(SceneShowcase, PanelsDoNotOverlapAndStayInside) {
+  const auto panels = showcase_panels();
+  ASSERT_GE(panels.size(), 4u);
+  const PixelRect poster{0, 0, kShowcaseWidth - 1, kShowcaseHeight - 1};
+  for (std::size_t a = 0; a < panels.size(); ++a) {
+    EXPECT_FALSE(panels[a].area.empty()) << panels[a].name;
+    EXPECT_TRUE(poster.contains(panels[a].area.xmin, panels[a].area.ymin) &&
+                poster.contains(panels[a].area.xmax, panels[a].area.ymax))
+        << panels[a].name;
+    for (std::size_t b = a + 1; b < panels.size(); ++b) {
+      const PixelRect &p = panels[a].area, &q = panels[b].area;
+      const bool disjoint =
+          p.xmax < q.xmin || q.xmax < p.xmin || p.ymax < q.ymin || q.ymax < p.ymin;
+      EXPECT_TRUE(disjoint) << panels[a].name << " / " << panels[b].name;
+    }
+  }
+}
+
+TEST(SceneShowcase, EachPanelDrawsOnlyInsideItsArea) {
+  for (const ShowcasePanel& panel : showcase_panels()) {
+    Scene scene;
+    scene.canvas = {kShowcaseWidth, kShowcaseHeight, {0, 0, 0, 0}};
+    panel.build(scene.shapes, panel.area);
+    EXPECT_FALSE(scene.shapes.empty()) << panel.name;
+    auto image = render_scene(scene);
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    std::size_t outside = 0, inside = 0;
+    for (int j = 0; j < image->height(); ++j)
+      for (int i = 0; i < image->width(); ++i) {
+        if (image->at(i, j) == Rgba8{0, 0, 0, 0}) continue;
+        (panel.area.contains(i, j) ? inside : outside) += 1;
+      }
+    EXPECT_EQ(outside, 0u) << panel.name;
+    EXPECT_GT(inside, 1000u) << panel.name;
+  }
+}
+
+TEST(SceneShowcase, UsesEveryShapeAlgorithmAndRule) {
+  std::map<std::string, int> used;
+  for (const Shape& shape : showcase_scene().shapes) {
+    std::visit(
+        [&](const auto& s) {
+          using T = std::decay_t<decltype(s)>;
+          if constexpr (std::is_same_v<T, LineShape>) {
+            used[s.algorithm == LineAlgorithm::dda ? "line dda" : "line midpoint"]++;
+          } else if constexpr (std::is_same_v<T, PolylineShape>) {
+            used[s.closed ? "polyline closed" : "polyline open"]++;
+          } else {
+            used[s.fill_rule == FillRule::even_odd ? "polygon even-odd" : "polygon nonzero"]++;
+            if (s.color.a != 255) used["polygon translucent"]++;
+          }
+        },
+        shape);
+  }
+  for (const char* what : {"line dda", "line midpoint", "polyline closed", "polygon even-odd",
+                           "polygon nonzero", "polygon translucent"})
+    EXPECT_GT(used[what], 0) << what;
+}
+
+// The tiling panel draws a square of triangles in white at 50% alpha: a pixel filled twice
+// would come out brighter and a gap would show the card, so the square must be one colour.
+TEST(SceneShowcase, TranslucentTilingIsOneFlatColour) {
+  const ShowcasePanel* tiling = nullptr;
+  for (const ShowcasePanel& panel : showcase_panels())
+    if (panel.name.find("tiling") != std::string_view::npos) tiling = &panel;
+  ASSERT_NE(tiling, nullptr);
+  auto image = render_scene(showcase_scene());
+  ASSERT_TRUE(image.ok());
+  const PixelRect& a = tiling->area;
+  // The card is the commonest colour of the panel; the square is white at 50% over it.
+  std::map<std::uint32_t, std::size_t> counts;
+  auto key = [](Rgba8 c) { return std::uint32_t(c.r) << 24 | c.g << 16 | c.b << 8 | c.a; };
+  Rgba8 card{};
+  std::size_t best = 0;
+  for (auto j = a.ymin; j <= a.ymax; ++j)
+    for (auto i = a.xmin; i <= a.xmax; ++i) {
+      const Rgba8 c = image->at(int(i), int(j));
+      if (++counts[key(c)] > best) best = counts[key(c)], card = c;
+    }
+  const Rgba8 grey = blend_over({255, 255, 255, 128}, card);
+  PixelRect box{a.xmax, a.ymax, a.xmin, a.ymin};
+  for (auto j = a.ymin; j <= a.ymax; ++j)
+    for (auto i = a.xmin; i <= a.xmax; ++i)
+      if (image->at(int(i), int(j)) == grey) {
+        box.xmin = std::min(box.xmin, i), box.xmax = std::max(box.xmax, i);
+        box.ymin = std::min(box.ymin, j), box.ymax = std::max(box.ymax, j);
+      }
+  ASSERT_GT(box.xmax - box.xmin, 100);
+  ASSERT_GT(box.ymax - box.ymin, 100);
+  std::size_t other = 0;
+  for (auto j = box.ymin; j <= box.ymax; ++j)
+    for (auto i = box.xmin; i <= box.xmax; ++i)
+      other += image->at(int(i), int(j)) != grey;
+  EXPECT_EQ(other, 0u);
+}
+
+}  // namespace
+}  // namespace rastrum::scene
