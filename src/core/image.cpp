@@ -18,7 +18,15 @@ Image::Image(int width, int height, Rgba8 fill)
     : width_(width), height_(height), pixels_(std::size_t(width) * std::size_t(height), fill) {}
 
 void Image::clear(Rgba8 color) {
-  std::fill(pixels_.begin(), pixels_.end(), color);
+  // Doubling copies: memcpy runs at memset speed, a per-pixel loop does not.
+  if (pixels_.empty()) return;
+  pixels_[0] = color;
+  std::size_t done = 1;
+  while (done < pixels_.size()) {
+    std::size_t n = std::min(done, pixels_.size() - done);
+    std::memcpy(pixels_.data() + done, pixels_.data(), n * sizeof(Rgba8));
+    done += n;
+  }
 }
 
 }  // namespace rastrum

@@ -36,7 +36,8 @@ Result<std::vector<std::uint8_t>> encode_png(const Image& image) {
   ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
   if (int rc = spng_set_ihdr(ctx.get(), &ihdr)) return spng_failure("header", rc);
 
-  if (int rc = spng_encode_image(ctx.get(), nullptr, 0, SPNG_FMT_PNG, SPNG_ENCODE_PROGRESSIVE))
+  if (int rc = spng_encode_image(ctx.get(), nullptr, 0, SPNG_FMT_PNG,
+                                 SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE))
     return spng_failure("encode", rc);
   const std::size_t row_bytes = std::size_t(image.width()) * 4;
   for (int j = image.height() - 1; j >= 0; --j) {  // top row of the file first

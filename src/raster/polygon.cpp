@@ -55,14 +55,16 @@ constexpr double kFixedOne = 0x1p32;
 constexpr std::int64_t kFixedCeil = (std::int64_t(1) << kFractionBits) - 1;
 // An error bound that sends every crossing of the edge to the exact path.
 constexpr std::int64_t kExactOnly = std::int64_t(1) << 61;
+constexpr int kTagUp = 1, kTagExact = 2;
 constexpr double kFixedRange = 0x1p30;  // |x| and |inc| limits of the fixed-point path
 
+// X(j) lies in [x - err, x + err]; the entry keeps both ends, stepping them together.
 struct ActiveEdge {
-  std::int64_t x;    // crossing at the current scanline, 32.32 fixed point
-  std::int64_t inc;  // x step per scanline
-  std::int64_t err;  // bound on |x - X(j)| over the edge's life, or kExactOnly
+  std::int64_t lo;   // x - err + (2^32 - 1): lo >> 32 is ceil(x - err)
+  std::int64_t hi;   // x + err; also the key the active edge list is sorted by
+  std::int64_t inc;  // x step per scanline, 32.32 fixed point
   int j_last;
-  int edge_dir;  // edge index * 2, plus 1 for an upward edge
+  int tag;  // edge index * 4, + 2 for an edge on the exact path only, + 1 for upward
 };
 static_assert(sizeof(ActiveEdge) == 32);
 
@@ -141,7 +143,11 @@ class Scanner {
         incoming_.push_back(activate(order_[next_edge_++], j));
       }
       if (active_.empty() && incoming_.empty()) continue;
-      step_scanline(j);
+      if (options_.rule == FillRule::nonzero) {
+        step_scanline<true>(j);
+      } else {
+        step_scanline<false>(j);
+      }
       emit_spans(j, sink);
     }
   }
@@ -163,37 +169,39 @@ class Scanner {
 
   ActiveEdge activate(std::uint32_t edge_index, int j) const {
     const Edge& e = edges_[edge_index];
-    ActiveEdge a{};
-    a.j_last = e.j_last;
-    a.edge_dir = int(edge_index) * 2 + (e.dir > 0);
     auto fixed = [](double v) { return std::int64_t(std::nearbyint(v * kFixedOne)); };
+    std::int64_t x = 0, inc = 0, err = kExactOnly;
     if (options_.exact_only) {
-      a.err = kExactOnly;
+      // err stays kExactOnly
     } else if (std::max(e.xl, e.xh) <= double(x_begin_)) {
-      a.x = fixed(x_begin_);  // X <= x_begin: the crossing clamps to the left column
+      x = fixed(x_begin_), err = 0;  // X <= x_begin: the crossing clamps to the left column
     } else if (std::min(e.xl, e.xh) > double(x_end_) - 1) {
-      a.x = fixed(x_end_);  // X > x_end - 1: it clamps to x_end
+      x = fixed(x_end_), err = 0;  // X > x_end - 1: it clamps to x_end
     } else {
-      const double inc = (e.xh - e.xl) / (e.yh - e.yl);
+      const double inc_d = (e.xh - e.xl) / (e.yh - e.yl);
       const double s = double(j) - e.yl;
-      const double x = e.xl + s * inc;
+      const double x_d = e.xl + s * inc_d;
       const double x_bound = std::max(std::fabs(e.xl), std::fabs(e.xh));
       const double steps = double(e.j_last - e.j_first);
       // Start error (doubles), fixed-point rounding of x and of inc, and the per-step
       // error of inc; then a margin for the rounding of this very formula.
       const double start =
-          4 * kUnitRoundoff * (2 * (x_bound + std::fabs(inc)) + 2 * std::fabs(s * inc));
-      const double per_step = 0x1p-33 + 4 * kUnitRoundoff * std::fabs(inc);
+          4 * kUnitRoundoff * (2 * (x_bound + std::fabs(inc_d)) + 2 * std::fabs(s * inc_d));
+      const double per_step = 0x1p-33 + 4 * kUnitRoundoff * std::fabs(inc_d);
       const double bound = (start + 0x1p-33 + (steps + 1) * per_step) * (1 + 0x1p-20);
-      if (x_bound < kFixedRange && std::fabs(inc) < kFixedRange && std::fabs(x) < kFixedRange &&
+      if (x_bound < kFixedRange && std::fabs(inc_d) < kFixedRange && std::fabs(x_d) < kFixedRange &&
           bound < 0.25) {
-        a.x = fixed(x);
-        a.inc = fixed(inc);
-        a.err = std::int64_t(std::ceil(bound * kFixedOne)) + 2;
-      } else {
-        a.err = kExactOnly;
+        x = fixed(x_d);
+        inc = fixed(inc_d);
+        err = std::int64_t(std::ceil(bound * kFixedOne)) + 2;
       }
     }
+    ActiveEdge a;
+    a.lo = x - err + kFixedCeil;
+    a.hi = x + err;
+    a.inc = inc;
+    a.j_last = e.j_last;
+    a.tag = int(edge_index) * 4 + (err == kExactOnly ? kTagExact : 0) + (e.dir > 0 ? kTagUp : 0);
     return a;
   }
 
@@ -206,7 +214,7 @@ class Scanner {
     for (std::size_t k = 1; k < active_.size(); ++k) {
       ActiveEdge e = active_[k];
       std::size_t m = k;
-      while (m > 0 && active_[m - 1].x > e.x) {
+      while (m > 0 && active_[m - 1].hi > e.hi) {
         active_[m] = active_[m - 1];
         --m;
       }
@@ -219,50 +227,54 @@ class Scanner {
   // to the next scanline, written to the next list unless the edge ends here. Merging
   // during the pass keeps the list sorted without moving it. Crossings are not clamped
   // here; emit_spans() clamps the spans.
+  template <bool kWinding>
   void step_scanline(int j) {
-    std::sort(incoming_.begin(), incoming_.end(),
-              [](const ActiveEdge& a, const ActiveEdge& b) { return a.x < b.x; });
+    auto by_key = [](const ActiveEdge& a, const ActiveEdge& b) { return a.hi < b.hi; };
+    std::sort(incoming_.begin(), incoming_.end(), by_key);
     const std::size_t n = active_.size() + incoming_.size();
     crossings_.resize(n);
     next_.resize(n);
     Crossing* out = crossings_.data();
     ActiveEdge* next = next_.data();
-    std::int64_t previous_x = std::numeric_limits<std::int64_t>::min();
+    std::int64_t previous_key = std::numeric_limits<std::int64_t>::min();
     std::int64_t previous_c = std::numeric_limits<std::int64_t>::min();
     bool order_broken = false, unsorted = false;
 
     auto process = [&](const ActiveEdge& a) {
-      // X(j) lies in [x - err, x + err]; when no integer is in it above ceil(x - err),
-      // that is the crossing's ceiling.
-      std::int64_t c = (a.x - a.err + kFixedCeil) >> kFractionBits;
-      if (a.x + a.err > (c << kFractionBits)) [[unlikely]] {
+      // With no integer in (x - err, x + err] above ceil(x - err), that is the ceiling.
+      std::int64_t c = a.lo >> kFractionBits;
+      if (a.hi > (c << kFractionBits)) [[unlikely]] {
         c = slow_ceiling(a, j);
       }
       unsorted |= c < previous_c;
       previous_c = c;
-      *out++ = {int(c), a.edge_dir & 1};
+      out->c = int(c);
+      if constexpr (kWinding) out->up = a.tag & kTagUp;
+      ++out;
       if (a.j_last != j) {
-        const std::int64_t x = a.x + a.inc;
         *next = a;  // a whole-struct copy compiles to two vector moves
-        next->x = x;
+        next->lo += a.inc;
+        next->hi += a.inc;
+        order_broken |= next->hi < previous_key;
+        previous_key = next->hi;
         ++next;
-        order_broken |= x < previous_x;
-        previous_x = x;
       }
     };
 
-    const ActiveEdge* cur = active_.data();
-    const ActiveEdge* const cur_end = cur + active_.size();
+    // Merge: each incoming edge finds its place by binary search; the runs of active edges
+    // between those places are processed without further comparisons.
+    const ActiveEdge* const active = active_.data();
+    const std::size_t count = active_.size();
+    std::size_t k = 0;
     for (const ActiveEdge& in : incoming_) {
-      const ActiveEdge* run_end = cur;
-      while (run_end != cur_end && run_end->x <= in.x)
-        ++run_end;
-      for (; cur != run_end; ++cur)
-        process(*cur);
+      const std::size_t at =
+          std::size_t(std::upper_bound(active + k, active + count, in, by_key) - active);
+      for (; k < at; ++k)
+        process(active[k]);
       process(in);
     }
-    for (; cur != cur_end; ++cur)
-      process(*cur);
+    for (; k < count; ++k)
+      process(active[k]);
 
     if (stats_) stats_->crossings += n;
     next_.resize(std::size_t(next - next_.data()));
@@ -277,12 +289,12 @@ class Scanner {
   }
 
   // The crossing's ceiling, clamped to [x_begin_, x_end_], by the exact predicate.
-  int slow_ceiling(const ActiveEdge& a, int j) {
-    const Edge& e = edges_[std::size_t(a.edge_dir >> 1)];
-    if (a.err == kExactOnly) return exact_ceiling(e, j, x_begin_, x_end_, stats_);
+  [[gnu::noinline]] int slow_ceiling(const ActiveEdge& a, int j) {
+    const Edge& e = edges_[std::size_t(a.tag >> 2)];
+    if (a.tag & kTagExact) return exact_ceiling(e, j, x_begin_, x_end_, stats_);
     // ceil(X) lies in [ceil(x - err), ceil(x + err)].
-    const std::int64_t lo = (a.x - a.err + kFixedCeil) >> kFractionBits;
-    const std::int64_t hi = (a.x + a.err + kFixedCeil) >> kFractionBits;
+    const std::int64_t lo = a.lo >> kFractionBits;
+    const std::int64_t hi = (a.hi + kFixedCeil) >> kFractionBits;
     const int cl = int(std::clamp<std::int64_t>(lo, x_begin_, x_end_));
     const int ch = int(std::clamp<std::int64_t>(hi, x_begin_, x_end_));
     return exact_ceiling(e, j, cl, ch, stats_);
