@@ -27,5 +27,10 @@ if(NOT BUILD_SHARED_LIBS)
   set(RASTRUM_PC_PRIVATE_LIBS "-lgmp")
   set(RASTRUM_PC_PRIVATE_REQUIRES "spng")
 endif()
+# Relocatable: the prefix is found from the .pc file's own place, so an installation
+# moved or made with `cmake --install --prefix` still resolves.
+file(RELATIVE_PATH RASTRUM_PC_PREFIX_FROM_PCDIR "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig"
+     "${CMAKE_INSTALL_PREFIX}")
+string(REGEX REPLACE "/$" "" RASTRUM_PC_PREFIX_FROM_PCDIR "${RASTRUM_PC_PREFIX_FROM_PCDIR}")
 configure_file(cmake/rastrum.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rastrum.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rastrum.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

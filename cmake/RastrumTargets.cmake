@@ -17,6 +17,8 @@ function(rastrum_module name)
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(rastrum_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # Consumers of the public headers need C++20 too.
+  target_compile_features(rastrum_${name} PUBLIC cxx_std_20)
   rastrum_warnings(rastrum_${name})
   set_property(GLOBAL APPEND PROPERTY RASTRUM_MODULES rastrum_${name})
 endfunction()
