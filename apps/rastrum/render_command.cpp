@@ -98,18 +98,23 @@ int run_render(const RenderArgs& args) {
 
 Command add_render_command(CLI::App& program) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* app = program.add_subcommand("render",
-                                         "Render a JSON scene file to a PNG image. With no SCENE, "
-                                         "render the built-in showcase poster to showcase.png.");
-  app->add_option("scene", args->scene,
-                  "Scene file; '-' reads standard input. Omit it for the showcase.");
+  CLI::App* app = program.add_subcommand(
+      "render", "Render a JSON scene to a PNG image (no SCENE: the built-in showcase)");
+  app->add_option("SCENE", args->scene,
+                  "Scene file, '-' for standard input. Without it, renders the showcase "
+                  "poster to showcase.png")
+      ->type_name("SCENE.json");
   app->add_option("-o,--output", args->output,
-                  "Output PNG; '-' writes standard output. Default: SCENE with .json "
-                  "replaced by .png, showcase.png for the showcase, standard output when "
-                  "SCENE is '-'.");
+                  "Output PNG, '-' for standard output. Default: SCENE with .json replaced "
+                  "by .png (beside it); standard output when SCENE is '-'")
+      ->type_name("OUT.png");
   app->footer(
-      "Exit status: 0 success, 2 invalid scene or usage (one line on standard error), 1 any "
-      "other failure. On error nothing is written and an existing output file is kept.");
+      "Scene defaults: canvas background \"#000000\"; shape color \"#ffffff\"; line and\n"
+      "polyline algorithm \"midpoint\"; polyline closed false; polygon fill_rule\n"
+      "\"even-odd\", algorithm \"scanline\". Unknown keys are errors.\n\n"
+      "Exit status: 0 success; 2 invalid scene or usage (one line on standard error,\n"
+      "starting with the scene's name); 1 any other failure, such as an unwritable\n"
+      "output. On error nothing is written: an existing output file is kept.");
   return {app, [args] { return run_render(*args); }};
 }
 

@@ -244,6 +244,19 @@ TEST_F(Cli, ImageToStandardOutput) {
   EXPECT_EQ(files(), std::vector<std::string>{"scene.json"});
 }
 
+TEST_F(Cli, RefusesToWritePngToATerminal) {
+  // util-linux `script` gives the program a terminal as standard output.
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
+  write_text(path("scene.json"), kScene);
+  const std::string inner = shell_quote(kBinary) + " render scene.json -o -";
+  const std::string cmd = "cd " + shell_quote(dir_.string()) + " && script -qec " +
+                          shell_quote(inner) + " /dev/null >/dev/null 2>&1";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  EXPECT_EQ(files(), std::vector<std::string>{"scene.json"});
+}
+
 TEST_F(Cli, ErrorsFromStandardInputNameIt) {
   write_text(path("bad.json"), kBadScene);
   const Outcome r = run("render - -o out.png", "< bad.json");

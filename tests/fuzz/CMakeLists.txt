@@ -1,0 +1,8 @@
+# Fuzz targets (configured with CXX=clang++ and -DRASTRUM_FUZZ=ON; the top level already
+# compiles everything with -fsanitize=fuzzer-no-link,address,undefined).
+#   ./build-fuzz/bin/rastrum_fuzz_scene -dict=tests/fuzz/scene.dict -max_total_time=60 \
+#       CORPUS_COPY tests/fuzz/corpus
+add_executable(rastrum_fuzz_scene fuzz_scene.cpp)
+target_link_libraries(rastrum_fuzz_scene PRIVATE rastrum::scene)
+target_link_options(rastrum_fuzz_scene PRIVATE -fsanitize=fuzzer)
+rastrum_warnings(rastrum_fuzz_scene)
