@@ -79,12 +79,20 @@ class CollectingReporter : public benchmark::ConsoleReporter {
       for (const auto& [name, counter] : r.counters)
         out.counters[name] = counter.value;
       out.repetitions = r.run_type == Run::RT_Aggregate ? r.repetitions : 1;
+      out.real_over_cpu = r.GetAdjustedRealTime() / r.GetAdjustedCPUTime();
     }
   }
   struct Result {
     std::map<std::string, double> counters;
     std::int64_t repetitions = 1;
+    double real_over_cpu = 1;  // > 1: the process waited for the CPU (or for I/O)
   };
+  double worst_real_over_cpu() const {
+    double worst = 1;
+    for (const auto& [name, r] : results_)
+      worst = std::max(worst, r.real_over_cpu);
+    return worst;
+  }
   const Result* find(const std::string& name) const {
     auto it = results_.find(name);
     return it == results_.end() ? nullptr : &it->second;
@@ -115,7 +123,7 @@ void print_ratio_table(const CollectingReporter& rep) {
   std::printf(
       "\nrastrum vs anchors (%s; same run; ratio = rastrum's speed / the anchor's, "
       ">1 means rastrum is faster)\n",
-      g_smoke ? "smoke mode: one iteration each, NOT a measurement" : "median of the repetitions");
+      g_smoke ? "smoke mode: one iteration each, NOT a measurement" : "medians of the repetitions");
   bool any_anchor = false;
   for (const auto& c : cases())
     any_anchor |= c->library != "rastrum";
@@ -146,6 +154,12 @@ void print_ratio_table(const CollectingReporter& rep) {
                   format_metrics(*w, *mine).c_str(), c->library.c_str(),
                   format_metrics(*w, *theirs).c_str(), ratio, goal.c_str());
     }
+  }
+  if (const double busy = rep.worst_real_over_cpu(); busy > 1.05) {
+    std::printf(
+        "WARNING: real time exceeded CPU time by up to %.0f%%: other processes had the "
+        "CPU, so these ratios are unreliable; rerun on a quiet machine\n",
+        100 * (busy - 1));
   }
   std::printf("\ncoverage (pixels not black after the run; sampling rules differ):\n");
   for (const Workload* w : workloads) {
@@ -193,17 +207,23 @@ void note_anchor(std::string line) {
 
 int main(int argc, char** argv) {
   using namespace rastrum_bench;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--smoke") == 0) {
-      g_smoke = true;
-    } else {
-      args.push_back(argv[i]);
-    }
-  }
+  for (int i = 1; i < argc; ++i)
+    g_smoke |= std::strcmp(argv[i], "--smoke") == 0;
   if (const char* env = std::getenv("RASTRUM_BENCH_SMOKE");
       env && *env != '\0' && std::strcmp(env, "0") != 0) {
     g_smoke = true;
+  }
+  // Defaults, before the user's flags so that those override them: 9 repetitions of at
+  // least 0.2 s each, randomly interleaved across the benchmarks (a burst of load then
+  // hits rastrum and the anchors alike), aggregates only; the table uses the medians.
+  static char reps[] = "--benchmark_repetitions=9";
+  static char min_time[] = "--benchmark_min_time=0.2";
+  static char interleave[] = "--benchmark_enable_random_interleaving=true";
+  static char aggregates[] = "--benchmark_report_aggregates_only=true";
+  std::vector<char*> args{argv[0]};
+  if (!g_smoke) args.insert(args.end(), {reps, min_time, interleave, aggregates});
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--smoke") != 0) args.push_back(argv[i]);
   }
   int nargs = static_cast<int>(args.size());
   args.push_back(nullptr);
@@ -229,11 +249,7 @@ int main(int argc, char** argv) {
     auto* b = benchmark::RegisterBenchmark((c->workload->id + "/" + c->library).c_str(), run_case,
                                            c.get());
     b->UseRealTime()->Unit(benchmark::kMillisecond);
-    if (g_smoke) {
-      b->Iterations(1)->Repetitions(1);
-    } else {
-      b->MinTime(0.3)->Repetitions(7)->ReportAggregatesOnly(true);
-    }
+    if (g_smoke) b->Iterations(1)->Repetitions(1);
   }
 
   CollectingReporter reporter;
