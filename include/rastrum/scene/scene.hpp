@@ -5,6 +5,16 @@
 // without surprises; errors name the file and the place in it, e.g.
 //   scene.json: shapes[3].points[2]: expected [x, y], got "12"
 // The JSON library is a private dependency of this module: nothing here exposes it.
+//
+// Decisions the format leaves open, as the loader implements them:
+// - "canvas" with "width" and "height" is required; "background" defaults to "#000000".
+//   "shapes" may be left out (an empty canvas).
+// - Defaults: "color" "#ffffff"; line/polyline "algorithm" "midpoint"; polyline "closed"
+//   false; polygon "fill_rule" "even-odd" and "algorithm" "scanline".
+// - Integers (sizes, line coordinates, colour channels) may be written as reals when their
+//   value is whole (3.0, 1e3): JSON does not tell the two apart.
+// - Unknown keys and duplicate keys are errors (both would otherwise be silently ignored).
+// - Numbers beyond the range of a double (1e999) are errors, reported at their place.
 #pragma once
 
 #include <cstddef>
