@@ -252,29 +252,27 @@ class Scanner {
       if constexpr (kWinding) out->up = a.tag & kTagUp;
       ++out;
       if (a.j_last != j) {
-        *next = a;  // a whole-struct copy compiles to two vector moves
-        next->lo += a.inc;
-        next->hi += a.inc;
-        order_broken |= next->hi < previous_key;
-        previous_key = next->hi;
-        ++next;
+        ActiveEdge stepped = a;
+        stepped.lo += a.inc;
+        stepped.hi += a.inc;
+        *next++ = stepped;
+        order_broken |= stepped.hi < previous_key;
+        previous_key = stepped.hi;
       }
     };
 
     // Merge: each incoming edge finds its place by binary search; the runs of active edges
     // between those places are processed without further comparisons.
-    const ActiveEdge* const active = active_.data();
-    const std::size_t count = active_.size();
-    std::size_t k = 0;
+    const ActiveEdge* cur = active_.data();
+    const ActiveEdge* const end = cur + active_.size();
     for (const ActiveEdge& in : incoming_) {
-      const std::size_t at =
-          std::size_t(std::upper_bound(active + k, active + count, in, by_key) - active);
-      for (; k < at; ++k)
-        process(active[k]);
+      const ActiveEdge* const at = std::upper_bound(cur, end, in, by_key);
+      for (; cur != at; ++cur)
+        process(*cur);
       process(in);
     }
-    for (; k < count; ++k)
-      process(active[k]);
+    for (; cur != end; ++cur)
+      process(*cur);
 
     if (stats_) stats_->crossings += n;
     next_.resize(std::size_t(next - next_.data()));
@@ -302,13 +300,14 @@ class Scanner {
 
   template <class Sink>
   void emit_spans(int j, Sink& sink) {
+    auto row = sink(j);  // the row's writer, set up once per scanline
     const std::size_t n = crossings_.size();
     const Crossing* cr = crossings_.data();
     const int x_begin = x_begin_, x_end = x_end_;
     auto emit = [&](int x0, int x1) {
       x0 = std::max(x0, x_begin);
       x1 = std::min(x1, x_end);
-      if (x0 < x1) sink(j, x0, x1);
+      if (x0 < x1) row(x0, x1);
     };
     if (options_.rule == FillRule::even_odd) {
       for (std::size_t k = 0; k + 1 < n; k += 2)
@@ -386,29 +385,37 @@ Status scan_polygon(std::span<const Contour> contours, PixelRect clip,
                     ScanStats* stats) {
   return scan(
       contours, clip, options,
-      [&](int j, int x0, int x1) {
-        emit(Span{j, x0, x1});
-      },
-      stats);
+      [&](int j) { return [&emit, j](int x0, int x1) {
+                     emit(Span{j, x0, x1});
+                   }; }, stats);
 }
 
 Status fill_polygon(Image& image, std::span<const Contour> contours, Rgba8 color,
                     const PolygonOptions& options, ScanStats* stats) {
+  Rgba8* const base = image.pixels().data();
+  const std::size_t stride = std::size_t(image.stride());
   if (color.opaque()) {
+    std::uint32_t packed;
+    std::memcpy(&packed, &color, sizeof packed);
     return scan(
         contours, image.bounds(), options,
-        [&](int j, int x0, int x1) {
-          Rgba8* row = image.row(j).data();
-          for (int i = x0; i < x1; ++i)
-            row[i] = color;
+        [base, stride, packed](int j) {
+          auto* row = reinterpret_cast<unsigned char*>(base + std::size_t(j) * stride);
+          return [row, packed](int x0, int x1) {
+            for (int i = x0; i < x1; ++i)
+              std::memcpy(row + 4 * std::size_t(i), &packed, 4);
+          };
         },
         stats);
   }
   return scan(
       contours, image.bounds(), options,
-      [&](int j, int x0, int x1) {
-        for (Rgba8& p : image.row(j).subspan(std::size_t(x0), std::size_t(x1 - x0)))
-          put_pixel(p, color);
+      [base, stride, color](int j) {
+        Rgba8* row = base + std::size_t(j) * stride;
+        return [row, color](int x0, int x1) {
+          for (int i = x0; i < x1; ++i)
+            put_pixel(row[i], color);
+        };
       },
       stats);
 }
