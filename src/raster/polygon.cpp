@@ -26,11 +26,16 @@
 // settles it).
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "raster/exact_predicate_p.hpp"
 #include "rastrum/raster/polygon.hpp"
@@ -67,6 +72,23 @@ struct ActiveEdge {
   int tag;  // edge index * 4, + 2 for an edge on the exact path only, + 1 for upward
 };
 static_assert(sizeof(ActiveEdge) == 32);
+static_assert(offsetof(ActiveEdge, inc) == 16);
+
+// out = a stepped to the next scanline (lo and hi advanced by inc). On x86-64 the two
+// halves of the entry move as two 16-byte vectors, lo and hi advancing in one add.
+inline void step_into(const ActiveEdge& a, ActiveEdge& out) {
+#if defined(__SSE2__)
+  const __m128i ends = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&a.lo));
+  const __m128i rest = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&a.inc));
+  const __m128i inc = _mm_unpacklo_epi64(rest, rest);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(&out.lo), _mm_add_epi64(ends, inc));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(&out.inc), rest);
+#else
+  out = a;
+  out.lo += a.inc;
+  out.hi += a.inc;
+#endif
+}
 
 struct Crossing {
   int c;
@@ -129,6 +151,8 @@ class Scanner {
       e.j_last = (e.yh > double(y_end_) ? y_end_ : ceil_small(e.yh)) - 1;
       if (e.j_first > e.j_last) continue;
       edges_.push_back(e);
+      x_min_ = std::min({x_min_, e.xl, e.xh});
+      x_max_ = std::max({x_max_, e.xl, e.xh});
     }
   }
 
@@ -237,27 +261,23 @@ class Scanner {
     Crossing* out = crossings_.data();
     ActiveEdge* next = next_.data();
     std::int64_t previous_key = std::numeric_limits<std::int64_t>::min();
-    std::int64_t previous_c = std::numeric_limits<std::int64_t>::min();
-    bool order_broken = false, unsorted = false;
+    bool order_broken = false, exact_used = false;
 
     auto process = [&](const ActiveEdge& a) {
       // With no integer in (x - err, x + err] above ceil(x - err), that is the ceiling.
       std::int64_t c = a.lo >> kFractionBits;
       if (a.hi > (c << kFractionBits)) [[unlikely]] {
         c = slow_ceiling(a, j);
+        exact_used = true;
       }
-      unsorted |= c < previous_c;
-      previous_c = c;
       out->c = int(c);
       if constexpr (kWinding) out->up = a.tag & kTagUp;
       ++out;
       if (a.j_last != j) {
-        ActiveEdge stepped = a;
-        stepped.lo += a.inc;
-        stepped.hi += a.inc;
-        *next++ = stepped;
-        order_broken |= stepped.hi < previous_key;
-        previous_key = stepped.hi;
+        const std::int64_t key = a.hi + a.inc;
+        step_into(a, *next++);
+        order_broken |= key < previous_key;
+        previous_key = key;
       }
     };
 
@@ -278,11 +298,12 @@ class Scanner {
     next_.resize(std::size_t(next - next_.data()));
     std::swap(active_, next_);
     out_of_order_ = order_broken;
-    // Fixed-point order and exact order disagree only for crossings within err of each
-    // other.
-    if (unsorted) {
-      std::sort(crossings_.begin(), crossings_.end(),
-                [](Crossing a, Crossing b) { return a.c < b.c; });
+    // The list is sorted by x + err, and a crossing decided on the fast path has
+    // c = ceil(x + err), so those come out in order. A crossing decided exactly may lie
+    // anywhere in its interval, so then the order is checked.
+    auto by_c = [](Crossing a, Crossing b) { return a.c < b.c; };
+    if (exact_used && !std::is_sorted(crossings_.begin(), crossings_.end(), by_c)) {
+      std::sort(crossings_.begin(), crossings_.end(), by_c);
     }
   }
 
@@ -309,6 +330,15 @@ class Scanner {
       x1 = std::min(x1, x_end);
       if (x0 < x1) row(x0, x1);
     };
+    // With every vertex at least half a pixel inside the clip columns, every crossing is
+    // inside them too (err < 1/4): no clamping needed.
+    const bool inside = x_min_ >= double(x_begin) - 0.5 && x_max_ <= double(x_end) - 0.5;
+    if (options_.rule == FillRule::even_odd && inside) {
+      for (std::size_t k = 0; k + 1 < n; k += 2) {
+        if (cr[k].c < cr[k + 1].c) row(cr[k].c, cr[k + 1].c);
+      }
+      return;
+    }
     if (options_.rule == FillRule::even_odd) {
       for (std::size_t k = 0; k + 1 < n; k += 2)
         emit(cr[k].c, cr[k + 1].c);
@@ -331,6 +361,8 @@ class Scanner {
   PolygonOptions options_;
   ScanStats* stats_;
   std::vector<Edge> edges_;
+  double x_min_ = std::numeric_limits<double>::infinity();  // over the edges kept
+  double x_max_ = -std::numeric_limits<double>::infinity();
   std::vector<std::uint32_t> order_;  // the edge table: edge indices by first scanline
   std::size_t next_edge_ = 0;
   std::vector<ActiveEdge> active_;  // the active edge list, sorted by x

@@ -147,6 +147,20 @@ INSTANTIATE_TEST_SUITE_P(Coordinates, PolygonOracle,
                          ::testing::Values(Kind::integer, Kind::half_integer, Kind::arbitrary,
                                            Kind::near_integer, Kind::huge));
 
+TEST(Polygon, PolygonsInsideTheClipMatchBruteForce) {
+  // Vertices at least half a pixel inside the clip take the unclamped span path.
+  std::mt19937_64 rng(29);
+  const PixelRect clip{0, 0, 23, 23};
+  for (int t = 0; t < 600; ++t) {
+    auto poly = random_polygon(rng, Kind(t % 4), 3 + t % 7, -0.5, 23.5);
+    for (FillRule rule : {FillRule::even_odd, FillRule::nonzero}) {
+      expect_same(scan_mask({poly}, clip, {rule, false}), oracle({poly}, clip, rule), poly,
+                  "inside");
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
 TEST(Polygon, SeveralContoursAndClipOffset) {
   std::mt19937_64 rng(31);
   const PixelRect clip{-7, 3, 12, 17};
