@@ -98,8 +98,9 @@ MidpointWalk plan_midpoint(const Canonical& c) {
     w.k_begin = c.draw_first ? 0 : 1;
     w.k_end = c.draw_last ? c.du : c.du - 1;
     const i64 n0 = 2 * c.adv * w.k_begin + bias;
-    w.q = n0 / (2 * c.du);
-    w.r = n0 % (2 * c.du);
+    const bool one_step = n0 >= 2 * c.du;  // only possible from k = 1; avoids a division
+    w.q = one_step ? 1 : 0;
+    w.r = one_step ? n0 - 2 * c.du : n0;
     return w;
   }
   const i128 two_du = 2 * i128(c.du), two_adv = 2 * i128(c.adv);
