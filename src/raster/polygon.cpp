@@ -14,14 +14,14 @@
 // (error <= 4u (2 (X_b + |inc|) + 2 |s inc|), u = 2^-53, X_b = max(|xl|, |xh|),
 // s = j_first - yl), rounding it and inc to fixed point adds 2^-33 each, and every step
 // adds at most 2^-33 + 3u |inc| more; E is that sum over the edge's steps, rounded up
-// (docs/polygons.md has the derivation). When no integer lies in (x - E, x + E], c
-// follows from x with two shifts and a compare; otherwise the exact predicate decides
+// (docs/polygons.md has the derivation). When no integer lies in [x - E, x + E), c
+// follows from x with a shift and a compare; otherwise the exact predicate decides
 // (detail::sign_of_product_difference: exact doubles where provably exact, else GMP).
 // Edges entirely left or right of the clip rectangle get a constant crossing; edges
 // whose coordinates or slope exceed the fixed-point range (|x| >= 2^30, |inc| >= 2^30)
 // are decided exactly on every scanline, by binary search over the row.
-// Cost: about 30 instructions per edge and scanline; the exact test runs only where a
-// crossing is within E (~1e-8 pixel) of a sample point, which for generic coordinates is
+// Cost: about 35 instructions per edge and scanline, spans included; the exact test runs only where
+// a crossing is within E (1e-8 to 1e-7 pixel) of a sample point, which for generic coordinates is
 // almost never and for integer-aligned edges is common (then the cheap exact-double stage
 // settles it).
 #include <algorithm>
@@ -264,7 +264,7 @@ class Scanner {
     bool order_broken = false, exact_used = false;
 
     auto process = [&](const ActiveEdge& a) {
-      // With no integer in (x - err, x + err] above ceil(x - err), that is the ceiling.
+      // With no integer in [x - err, x + err), ceil(x - err) is the crossing's ceiling.
       std::int64_t c = a.lo >> kFractionBits;
       if (a.hi > (c << kFractionBits)) [[unlikely]] {
         c = slow_ceiling(a, j);
