@@ -73,6 +73,12 @@ class CollectingReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
       if (r.error_occurred) continue;
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "cv" &&
+          r.aggregate_unit == benchmark::kPercentage) {
+        // The coefficient of variation of the real time, as a fraction.
+        results_[r.run_name.function_name].cv = r.real_accumulated_time;
+        continue;
+      }
       if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
       Result& out = results_[r.run_name.function_name];
       out.counters.clear();
@@ -86,11 +92,18 @@ class CollectingReporter : public benchmark::ConsoleReporter {
     std::map<std::string, double> counters;
     std::int64_t repetitions = 1;
     double real_over_cpu = 1;  // > 1: the process waited for the CPU (or for I/O)
+    double cv = 0;             // run-to-run variation of the repetitions' real times
   };
   double worst_real_over_cpu() const {
     double worst = 1;
     for (const auto& [name, r] : results_)
       worst = std::max(worst, r.real_over_cpu);
+    return worst;
+  }
+  std::pair<std::string, double> worst_cv() const {
+    std::pair<std::string, double> worst{"", 0};
+    for (const auto& [name, r] : results_)
+      if (r.cv > worst.second) worst = {name, r.cv};
     return worst;
   }
   const Result* find(const std::string& name) const {
@@ -160,6 +173,13 @@ void print_ratio_table(const CollectingReporter& rep) {
         "WARNING: real time exceeded CPU time by up to %.0f%%: other processes had the "
         "CPU, so these ratios are unreliable; rerun on a quiet machine\n",
         100 * (busy - 1));
+  }
+  if (const auto [name, cv] = rep.worst_cv(); cv > 0.10) {
+    std::printf(
+        "WARNING: the repetitions of %s vary by %.0f%% (coefficient of variation): "
+        "something else used the machine, so these ratios are unreliable; rerun on a "
+        "quiet machine\n",
+        name.c_str(), 100 * cv);
   }
   std::printf("\ncoverage (pixels not black after the run; sampling rules differ):\n");
   for (const Workload* w : workloads) {
