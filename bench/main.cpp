@@ -84,13 +84,11 @@ class CollectingReporter : public benchmark::ConsoleReporter {
       out.counters.clear();
       for (const auto& [name, counter] : r.counters)
         out.counters[name] = counter.value;
-      out.repetitions = r.run_type == Run::RT_Aggregate ? r.repetitions : 1;
       out.real_over_cpu = r.GetAdjustedRealTime() / r.GetAdjustedCPUTime();
     }
   }
   struct Result {
     std::map<std::string, double> counters;
-    std::int64_t repetitions = 1;
     double real_over_cpu = 1;  // > 1: the process waited for the CPU (or for I/O)
     double cv = 0;             // run-to-run variation of the repetitions' real times
   };
