@@ -334,9 +334,10 @@ class Scanner {
     // inside them too (err < 1/4): no clamping needed.
     const bool inside = x_min_ >= double(x_begin) - 0.5 && x_max_ <= double(x_end) - 0.5;
     if (options_.rule == FillRule::even_odd && inside) {
-      for (std::size_t k = 0; k + 1 < n; k += 2) {
-        if (cr[k].c < cr[k + 1].c) row(cr[k].c, cr[k + 1].c);
-      }
+      // Most pairs of a polygon with sub-pixel features are empty; the writers accept
+      // empty spans, so there is no unpredictable branch here.
+      for (std::size_t k = 0; k + 1 < n; k += 2)
+        row(cr[k].c, cr[k + 1].c);
       return;
     }
     if (options_.rule == FillRule::even_odd) {
@@ -412,29 +413,45 @@ Status check_polygon(std::span<const Contour> contours) {
   return {};
 }
 
+// The sinks give, for each scanline, a row writer for spans [x0, x1) inside the clip
+// columns; a writer must accept empty spans (x0 >= x1) and write nothing for them.
 Status scan_polygon(std::span<const Contour> contours, PixelRect clip,
                     const PolygonOptions& options, const std::function<void(Span)>& emit,
                     ScanStats* stats) {
   return scan(
       contours, clip, options,
-      [&](int j) { return [&emit, j](int x0, int x1) {
-                     emit(Span{j, x0, x1});
-                   }; }, stats);
+      [&](int j) {
+        return [&emit, j](int x0, int x1) {
+          if (x0 < x1) emit(Span{j, x0, x1});
+        };
+      },
+      stats);
 }
 
 Status fill_polygon(Image& image, std::span<const Contour> contours, Rgba8 color,
                     const PolygonOptions& options, ScanStats* stats) {
+  // The sinks hold the pixel base and stride by value: pixel stores are byte stores,
+  // which may alias anything, and would otherwise force a reload of the image's fields
+  // after every span.
   Rgba8* const base = image.pixels().data();
   const std::size_t stride = std::size_t(image.stride());
   if (color.opaque()) {
     std::uint32_t packed;
     std::memcpy(&packed, &color, sizeof packed);
+    const int last = image.width() - 1;
     return scan(
         contours, image.bounds(), options,
-        [base, stride, packed](int j) {
+        [base, stride, packed, last](int j) {
           auto* row = reinterpret_cast<unsigned char*>(base + std::size_t(j) * stride);
-          return [row, packed](int x0, int x1) {
-            for (int i = x0; i < x1; ++i)
+          return [row, packed, last](int x0, int x1) {
+            // The first pixel without a branch: an empty span writes back what is there
+            // (at a column inside the row even when x0 is one past the end).
+            unsigned char* first = row + 4 * std::size_t(std::min(x0, last));
+            std::uint32_t value;
+            std::memcpy(&value, first, 4);
+            value = x0 < x1 ? packed : value;
+            std::memcpy(first, &value, 4);
+            for (int i = x0 + 1; i < x1; ++i)
               std::memcpy(row + 4 * std::size_t(i), &packed, 4);
           };
         },

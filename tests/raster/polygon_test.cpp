@@ -253,6 +253,27 @@ TEST(Polygon, JitteredTriangulatedSquareCoversEachPixelOnce) {
     }
 }
 
+TEST(Polygon, FillMatchesSpansForRandomPolygons) {
+  // The image writers (an opaque one that writes a span's first pixel without a branch,
+  // and the blending one) against the span list, inside and across the canvas edges.
+  std::mt19937_64 rng(43);
+  auto image = Image::create(33, 21);
+  ASSERT_TRUE(image.ok());
+  for (int t = 0; t < 400; ++t) {
+    auto poly = random_polygon(rng, Kind(t % 4), 3 + t % 9, t % 2 ? -0.5 : -6, t % 2 ? 20.5 : 40);
+    const FillRule rule = t % 3 ? FillRule::even_odd : FillRule::nonzero;
+    const Rgba8 background{1, 2, 3, 255};
+    image->clear(background);
+    const Rgba8 color = t % 5 ? Rgba8{250, 40, 90, 255} : Rgba8{250, 40, 90, 100};
+    ASSERT_TRUE(fill_polygon(*image, poly, color, {rule}).ok());
+    Mask m = scan_mask({poly}, image->bounds(), {rule});
+    for (int j = 0; j < 21; ++j)
+      for (int i = 0; i < 33; ++i)
+        ASSERT_EQ(image->at(i, j), m[j][i] ? blend_over(color, background) : background)
+            << i << "," << j << " polygon " << t;
+  }
+}
+
 TEST(Polygon, DegenerateAndInvalidInput) {
   const PixelRect clip{0, 0, 9, 9};
   // Zero area: collinear points and a repeated point fill nothing.
