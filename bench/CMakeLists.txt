@@ -1,4 +1,4 @@
-# rastrum_bench: the shared workloads (../shared/spec/workloads.md) through rastrum and
+# rastrum_bench: the shared workloads (W1 to W8, as the project defines them) through rastrum and
 # the anchors, side by side in one binary. Every anchor is optional: one that is missing
 # at configure time is left out of the build (and the binary says so when it runs).
 find_package(benchmark QUIET)
