@@ -1,4 +1,4 @@
-// rastrum_bench: the workloads of the project's workload definitions through rastrum and the
+// rastrum_bench: the shared workloads (W1 to W8) through rastrum and the
 // anchors, side by side in one process, then rastrum's ratio to each anchor.
 //
 //   rastrum_bench [--smoke] [Google Benchmark flags]

@@ -1,5 +1,5 @@
 // The benchmark workloads W1 to W8, generated exactly as the project's workload definitions
-// defines them, so that every benchmark (and every anchor inside one) sees the same input.
+// specify them, so that every benchmark (and every anchor inside one) sees the same input.
 //
 // Random numbers: each workload's generator creates its own std::mt19937 seeded with 1
 // and draws in the order written below (which is the order of the definition's text).
