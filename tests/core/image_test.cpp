@@ -23,7 +23,8 @@ TEST(Image, BottomLeftOriginRowsBottomToTop) {
   EXPECT_EQ(img->row(1)[2], (Rgba8{9, 9, 9, 255}));
   EXPECT_EQ(img->bounds(), (PixelRect{0, 0, 2, 1}));
   img->clear({0, 0, 0, 0});
-  for (Rgba8 p : img->pixels()) EXPECT_EQ(p, (Rgba8{0, 0, 0, 0}));
+  for (Rgba8 p : img->pixels())
+    EXPECT_EQ(p, (Rgba8{0, 0, 0, 0}));
 }
 
 }  // namespace

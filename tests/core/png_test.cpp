@@ -68,7 +68,8 @@ TEST(Png, AtomicWriteLeavesNoPartialFileBehind) {
   EXPECT_FALSE(io::write_png(*read, (dir / "no-such-dir" / "x.png").string()).ok());
   EXPECT_FALSE(io::read_png((dir / "missing.png").string()).ok());
   std::size_t files = 0;
-  for (auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+  for (auto& e : std::filesystem::directory_iterator(dir))
+    files += e.is_regular_file();
   EXPECT_EQ(files, 1u);
   std::filesystem::remove_all(dir);
 }

@@ -66,8 +66,8 @@ TEST(Color, SourceOverBlending) {
   for (int a = 1; a < 255; a += 7)
     for (int s = 0; s < 256; s += 15)
       for (int d = 0; d < 256; d += 17) {
-        Rgba8 r = blend_over({std::uint8_t(s), 0, 0, std::uint8_t(a)},
-                             {std::uint8_t(d), 0, 0, 255});
+        Rgba8 r =
+            blend_over({std::uint8_t(s), 0, 0, std::uint8_t(a)}, {std::uint8_t(d), 0, 0, 255});
         double want = (s * a + d * (255.0 - a)) / 255.0;
         EXPECT_LE(std::fabs(r.r - want), 0.5 + 1e-9) << s << " " << d << " " << a;
         EXPECT_EQ(r.a, 255);
