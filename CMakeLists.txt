@@ -50,6 +50,14 @@ set_target_properties(rastrum PROPERTIES EXPORT_NAME rastrum)
 
 add_subdirectory(apps/rastrum)
 
+option(RASTRUM_BUILD_EXAMPLES "Build the examples (one per chapter of the course notes)" ON)
+if(RASTRUM_BUILD_EXAMPLES AND NOT RASTRUM_FUZZ)
+  if(RASTRUM_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(examples)
+endif()
+
 if(RASTRUM_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

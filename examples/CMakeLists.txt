@@ -1,0 +1,11 @@
+# One small program per chapter of the course notes, in course order. Each writes a PNG
+# into the current directory; ctest runs them from the build tree.
+foreach(example 01_lines 02_polygons)
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE rastrum::rastrum)
+  rastrum_warnings(example_${example})
+  if(RASTRUM_BUILD_TESTS AND NOT RASTRUM_FUZZ)
+    add_test(NAME example_${example} COMMAND example_${example}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endforeach()
