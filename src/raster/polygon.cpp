@@ -415,17 +415,36 @@ Status check_polygon(std::span<const Contour> contours) {
 
 // The sinks give, for each scanline, a row writer for spans [x0, x1) inside the clip
 // columns; a writer must accept empty spans (x0 >= x1) and write nothing for them.
+// Reports the spans of one row, joining spans that touch, so that the list is the same
+// whichever way the crossings were decided (equal columns may come in either order).
+class SpanRowWriter {
+ public:
+  SpanRowWriter(const std::function<void(Span)>& emit, int j) : emit_(emit), span_{j, 0, 0} {}
+  SpanRowWriter(const SpanRowWriter&) = delete;
+  SpanRowWriter& operator=(const SpanRowWriter&) = delete;
+  ~SpanRowWriter() {
+    if (span_.x0 < span_.x1) emit_(span_);
+  }
+  void operator()(int x0, int x1) {
+    if (x0 >= x1) return;
+    if (span_.x0 < span_.x1 && x0 == span_.x1) {
+      span_.x1 = x1;
+      return;
+    }
+    if (span_.x0 < span_.x1) emit_(span_);
+    span_.x0 = x0, span_.x1 = x1;
+  }
+
+ private:
+  const std::function<void(Span)>& emit_;
+  Span span_;
+};
+
 Status scan_polygon(std::span<const Contour> contours, PixelRect clip,
                     const PolygonOptions& options, const std::function<void(Span)>& emit,
                     ScanStats* stats) {
   return scan(
-      contours, clip, options,
-      [&](int j) {
-        return [&emit, j](int x0, int x1) {
-          if (x0 < x1) emit(Span{j, x0, x1});
-        };
-      },
-      stats);
+      contours, clip, options, [&](int j) { return SpanRowWriter(emit, j); }, stats);
 }
 
 Status fill_polygon(Image& image, std::span<const Contour> contours, Rgba8 color,

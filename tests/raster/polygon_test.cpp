@@ -70,7 +70,7 @@ Mask scan_mask(const std::vector<std::vector<Point2d>>& contours, PixelRect clip
         // Rows bottom to top, disjoint spans left to right.
         EXPECT_GE(sp.y, last_row);
         if (sp.y == last_row) {
-          EXPECT_GE(sp.x0, last_end);
+          EXPECT_GT(sp.x0, last_end);  // maximal spans: never touching
         }
         last_row = sp.y, last_end = sp.x1;
         for (int i = sp.x0; i < sp.x1; ++i)
@@ -185,6 +185,14 @@ TEST(Polygon, FastPathMatchesExactPathOnLargePolygons) {
       Mask fast = scan_mask({poly}, clip, {rule, false}, &stats);
       Mask exact = scan_mask({poly}, clip, {rule, true});
       ASSERT_EQ(fast, exact);
+      // The span lists too, not only the pixels.
+      std::vector<Contour> views{poly};
+      std::vector<Span> fast_spans, exact_spans;
+      ASSERT_TRUE(
+          scan_polygon(views, clip, {rule, false}, [&](Span s) { fast_spans.push_back(s); }).ok());
+      ASSERT_TRUE(
+          scan_polygon(views, clip, {rule, true}, [&](Span s) { exact_spans.push_back(s); }).ok());
+      ASSERT_EQ(fast_spans, exact_spans);
     }
   }
   // For these inputs the fast path rarely needs rationals.

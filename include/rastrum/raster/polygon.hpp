@@ -54,8 +54,9 @@ struct Span {
 // Fails when a coordinate is not finite or a contour has fewer than 3 points.
 Status check_polygon(std::span<const Contour> contours);
 
-// Calls `emit` for each span of the polygon inside `clip` (rows bottom to top, spans left
-// to right within a row).
+// Calls `emit` for each span of the polygon inside `clip`: rows bottom to top, spans left
+// to right within a row, and maximal (spans that touch are reported as one), so the list
+// is a function of the pixel set alone.
 Status scan_polygon(std::span<const Contour> contours, PixelRect clip,
                     const PolygonOptions& options, const std::function<void(Span)>& emit,
                     ScanStats* stats = nullptr);
