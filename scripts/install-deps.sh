@@ -8,8 +8,8 @@ packages=(
   g++ make cmake pkgconf
   # library dependencies
   libspng-dev zlib1g-dev libgmp-dev nlohmann-json3-dev libcli11-dev
-  # tests (libFuzzer and the sanitizer runtime come with clang)
-  libgtest-dev libgmock-dev clang libclang-rt-14-dev
+  # tests (libFuzzer and the sanitizer runtime come with clang; script(1) is in bsdutils)
+  libgtest-dev libgmock-dev clang libclang-rt-14-dev bsdutils
   # benchmarks and the libraries they compare against
   libbenchmark-dev libopencv-imgproc-dev libcairo2-dev
 )

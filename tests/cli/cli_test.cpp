@@ -245,8 +245,9 @@ TEST_F(Cli, ImageToStandardOutput) {
 }
 
 TEST_F(Cli, RefusesToWritePngToATerminal) {
-  // util-linux `script` gives the program a terminal as standard output.
-  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
+  // util-linux `script` (Debian's bsdutils, installed by scripts/install-deps.sh) gives
+  // the program a terminal as standard output.
+  ASSERT_EQ(std::system("command -v script >/dev/null 2>&1"), 0) << "script(1) is missing";
   write_text(path("scene.json"), kScene);
   const std::string inner = shell_quote(kBinary) + " render scene.json -o -";
   const std::string cmd = "cd " + shell_quote(dir_.string()) + " && script -qec " +
