@@ -38,6 +38,7 @@ fuzz: deps
 	  rm -rf build-fuzz/corpus && mkdir -p build-fuzz/corpus && \
 	  cp tests/fuzz/corpus/* build-fuzz/corpus/ && \
 	  build-fuzz/bin/rastrum_fuzz_scene -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 \
+	    -dict=tests/fuzz/scene.dict \
 	    -max_len=4096 build-fuzz/corpus 2>build-fuzz/fuzz.log || { tail -50 build-fuzz/fuzz.log; exit 1; }; \
 	  tail -2 build-fuzz/fuzz.log; \
 	else echo "fuzz: clang++ not found, skipped"; fi
