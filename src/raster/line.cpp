@@ -191,16 +191,17 @@ bool in_range(i64 v) {
   return v >= -kMaxLineCoordinate && v <= kMaxLineCoordinate;
 }
 
+Status check_point(Point2i p) {
+  if (in_range(p.x) && in_range(p.y)) return {};
+  return make_error("line end point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                    ") is outside [-2^31, 2^31]");
+}
+
 }  // namespace
 
 Status check_line(Point2i from, Point2i to) {
-  for (Point2i p : {from, to}) {
-    if (!in_range(p.x) || !in_range(p.y)) {
-      return make_error("line end point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                        ") is outside [-2^31, 2^31]");
-    }
-  }
-  return {};
+  if (Status s = check_point(from); !s) return s;
+  return check_point(to);
 }
 
 Result<std::vector<Point2i>> line_pixels(Point2i from, Point2i to, PixelRect clip,
@@ -232,20 +233,19 @@ Status draw_line(Image& image, Point2i from, Point2i to, Rgba8 color, const Line
     Rgba8* p = address(c.u0 + w.k_begin, c.v0 + c.vsign * w.q);
     const i64 two_du = 2 * c.du, two_adv = 2 * c.adv;
     i64 r = w.r, n = w.k_end - w.k_begin + 1;
+    // One loop, instantiated for replacing and for blending writes.
+    auto run = [&](auto write) {
+      for (; n > 0; --n) {
+        write(*p);
+        p += major_step;
+        r += two_adv;
+        if (r >= two_du) r -= two_du, p += minor_step;
+      }
+    };
     if (color.opaque()) {
-      for (; n > 0; --n) {
-        *p = color;
-        p += major_step;
-        r += two_adv;
-        if (r >= two_du) r -= two_du, p += minor_step;
-      }
+      run([color](Rgba8& px) { px = color; });
     } else {
-      for (; n > 0; --n) {
-        put_pixel(*p, color);
-        p += major_step;
-        r += two_adv;
-        if (r >= two_du) r -= two_du, p += minor_step;
-      }
+      run([color](Rgba8& px) { put_pixel(px, color); });
     }
     return {};
   }
@@ -255,8 +255,8 @@ Status draw_line(Image& image, Point2i from, Point2i to, Rgba8 color, const Line
 
 Status draw_polyline(Image& image, const std::vector<Point2i>& points, bool closed, Rgba8 color,
                      LineAlgorithm algorithm) {
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (Status s = check_line(points[i], points[i]); !s) return s;
+  for (Point2i p : points) {
+    if (Status s = check_point(p); !s) return s;
   }
   if (points.empty()) return {};
   if (points.size() == 1) {

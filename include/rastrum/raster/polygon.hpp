@@ -8,7 +8,7 @@
 // of its pixels exactly once.
 //
 // Exactness: vertex coordinates are used as the doubles they are. Each active edge steps
-// its crossing x incrementally in floating point and carries a proven bound on the
+// its crossing x incrementally in 32.32 fixed point and carries a proven bound on the
 // accumulated error; only when an integer lies within that bound is the decision
 // "x <= i" settled by an exact predicate (exact double arithmetic where it can be proven
 // exact, otherwise GMP rationals). docs/polygons.md derives the bound.
@@ -34,7 +34,7 @@ using Contour = std::span<const Point2d>;
 struct PolygonOptions {
   FillRule rule = FillRule::even_odd;
   // Reference path for testing: decide every crossing with the exact predicate instead of
-  // the floating-point fast path. Same pixels, much slower.
+  // the fixed-point fast path. Same spans, much slower.
   bool exact_only = false;
 };
 
