@@ -5,6 +5,7 @@
 // library's key order: within an object, unknown keys first, then the known keys in the
 // order the format lists them. Nothing here recurses on the input's nesting (the JSON
 // library's parser and destructor are iterative too), so deeply nested input is safe.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
@@ -77,7 +78,13 @@ std::string describe(const json& v) {
   return out;
 }
 
+// A key that is not a plain name (keys of unknown members can hold anything, newlines
+// included) is written as ["..."] with JSON escapes, so a message stays one line.
 std::string join(std::string_view path, std::string_view key) {
+  const bool plain = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+  });
+  if (!plain) return std::string(path) + "[" + quote(key) + "]";
   if (path.empty()) return std::string(key);
   return std::string(path) + "." + std::string(key);
 }

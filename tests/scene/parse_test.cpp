@@ -202,6 +202,13 @@ TEST(SceneParse, DeepNestingIsAnErrorNotACrash) {
             "\"shapes\", got [[[...]]]");
 }
 
+TEST(SceneParse, OddKeysInPathsStayOnOneLine) {
+  // Found by the fuzzer: a duplicate key inside a member whose key holds a newline.
+  auto r = parse_scene(R"({"c\nvas": {"width": 9, "width": 9}})", "scene.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, R"(scene.json: ["c\nvas"]: duplicate key "width")");
+}
+
 TEST(SceneParse, DuplicateKeys) {
   EXPECT_EQ(error_of(with_shapes(R"({"type": "line", "from": [0, 0], "to": [1, 1],
                                      "color": "#ffffff", "color": "#000000"})")),
