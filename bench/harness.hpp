@@ -61,7 +61,11 @@ void add_case(const Workload& workload, std::string library,
 // A line for the output about an anchor that the build has or lacks.
 void note_anchor(std::string line);
 
-// Defined by the files that hold the workloads' drawings; called once by main().
+// Defined by the files that hold the workloads' drawings; each called once by main().
 void register_raster_cases();
+void register_half_space_cases();
+void register_fill_cases();
+void register_clip_line_cases();
+void register_clip_polygon_cases();
 
 }  // namespace rastrum_bench

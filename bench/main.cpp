@@ -255,6 +255,10 @@ int main(int argc, char** argv) {
   }
 
   register_raster_cases();
+  register_half_space_cases();
+  register_fill_cases();
+  register_clip_line_cases();
+  register_clip_polygon_cases();
   std::printf(
       "rastrum_bench%s: workloads W1, W2, W4, W5 generated and checked "
       "(W4 shoelace area %.2f px^2)\n",

@@ -10,6 +10,8 @@ packages=(
   libspng-dev zlib1g-dev libgmp-dev nlohmann-json3-dev libcli11-dev
   # tests (libFuzzer and the sanitizer runtime come with clang; script(1) is in bsdutils)
   libgtest-dev libgmock-dev clang libclang-rt-14-dev bsdutils
+  # test oracle for polygon clipping (GEOS) and a benchmark anchor (GEOS, Clipper)
+  libgeos-dev libpolyclipping-dev
   # benchmarks and the libraries they compare against
   libbenchmark-dev libopencv-imgproc-dev libcairo2-dev
 )

@@ -13,6 +13,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(raster)
+add_subdirectory(geometry)
 add_subdirectory(scene)
 add_subdirectory(cli)
 add_subdirectory(install)

@@ -20,5 +20,7 @@ struct Command {
 };
 
 Command add_render_command(CLI::App& program);
+Command add_clip_command(CLI::App& program);
+Command add_clip_line_command(CLI::App& program);
 
 }  // namespace rastrum::cli

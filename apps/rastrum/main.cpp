@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
 
   std::vector<Command> commands;
   commands.push_back(add_render_command(program));
+  commands.push_back(add_clip_command(program));
+  commands.push_back(add_clip_line_command(program));
 
   try {
     program.parse(argc, argv);

@@ -1,1 +1,2 @@
-rastrum_module(core SOURCES image.cpp)
+rastrum_module(core SOURCES image.cpp predicates.cpp
+  PRIVATE_DEPS gmp)

@@ -1,3 +1,2 @@
-rastrum_module(raster SOURCES line.cpp polygon.cpp exact_predicate.cpp
-  DEPS rastrum_core
-  PRIVATE_DEPS gmp)
+rastrum_module(raster SOURCES line.cpp polygon.cpp half_space.cpp
+  DEPS rastrum_core)

@@ -16,7 +16,7 @@
 // adds at most 2^-33 + 3u |inc| more; E is that sum over the edge's steps, rounded up
 // (docs/polygons.md has the derivation). When no integer lies in [x - E, x + E), c
 // follows from x with a shift and a compare; otherwise the exact predicate decides
-// (detail::sign_of_product_difference: exact doubles where provably exact, else GMP).
+// (sign_of_product_difference: exact doubles where provably exact, else GMP).
 // Edges entirely left or right of the clip rectangle get a constant crossing; edges
 // whose coordinates or slope exceed the fixed-point range (|x| >= 2^30, |inc| >= 2^30)
 // are decided exactly on every scanline, by binary search over the row.
@@ -37,7 +37,8 @@
 #include <emmintrin.h>
 #endif
 
-#include "raster/exact_predicate_p.hpp"
+#include "raster/half_space_p.hpp"
+#include "rastrum/core/predicates.hpp"
 #include "rastrum/raster/polygon.hpp"
 
 namespace rastrum::raster {
@@ -103,8 +104,8 @@ int ceil_small(double v) {  // v within int range
 // Is X(j) <= i for edge e?
 bool crossing_at_or_left_of(const Edge& e, int i, int j, ScanStats* stats) {
   bool rational = false;
-  int s = detail::sign_of_product_difference(double(i), e.xl, e.yh, e.yl, double(j), e.yl, e.xh,
-                                             e.xl, &rational);
+  int s = sign_of_product_difference(double(i), e.xl, e.yh, e.yl, double(j), e.yl, e.xh, e.xl,
+                                     &rational);
   if (stats) {
     ++stats->exact_calls;
     stats->rational_calls += rational;
@@ -139,21 +140,29 @@ class Scanner {
   void add_contour(Contour contour) {
     const std::size_t n = contour.size();
     for (std::size_t k = 0; k < n; ++k) {
-      Point2d a = contour[k], b = contour[(k + 1) % n];
-      if (a.y == b.y) continue;  // horizontal edges take no part
-      Edge e{};
-      e.dir = a.y < b.y ? 1 : -1;
-      if (b.y < a.y) std::swap(a, b);
-      e.xl = a.x, e.yl = a.y, e.xh = b.x, e.yh = b.y;
-      // Scanlines j with yl <= j < yh, inside [y_begin_, y_end_).
-      if (e.yl >= double(y_end_) || e.yh <= double(y_begin_)) continue;
-      e.j_first = e.yl <= double(y_begin_) ? y_begin_ : ceil_small(e.yl);
-      e.j_last = (e.yh > double(y_end_) ? y_end_ : ceil_small(e.yh)) - 1;
-      if (e.j_first > e.j_last) continue;
-      edges_.push_back(e);
-      x_min_ = std::min({x_min_, e.xl, e.xh});
-      x_max_ = std::max({x_max_, e.xl, e.xh});
+      const Point2d a = contour[k], b = contour[(k + 1) % n];
+      add_piece({a, b, a, b});
     }
+  }
+
+  void add_piece(const EdgePiece& piece) {
+    if (piece.from.y == piece.to.y) return;  // horizontal edges take no part
+    Edge e{};
+    e.dir = piece.from.y < piece.to.y ? 1 : -1;
+    // Crossings come from the supporting segment, the rows from the piece.
+    Point2d a = piece.line_from, b = piece.line_to;
+    if (b.y < a.y) std::swap(a, b);
+    e.xl = a.x, e.yl = a.y, e.xh = b.x, e.yh = b.y;
+    const double ylo = std::min(piece.from.y, piece.to.y);
+    const double yhi = std::max(piece.from.y, piece.to.y);
+    // Scanlines j with ylo <= j < yhi, inside [y_begin_, y_end_).
+    if (ylo >= double(y_end_) || yhi <= double(y_begin_)) return;
+    e.j_first = ylo <= double(y_begin_) ? y_begin_ : ceil_small(ylo);
+    e.j_last = (yhi > double(y_end_) ? y_end_ : ceil_small(yhi)) - 1;
+    if (e.j_first > e.j_last) return;
+    edges_.push_back(e);
+    x_min_ = std::min({x_min_, e.xl, e.xh});
+    x_max_ = std::max({x_max_, e.xl, e.xh});
   }
 
   template <class Sink>
@@ -381,15 +390,38 @@ Status check_clip(PixelRect clip) {
   return {};
 }
 
+// What a scan converts: closed contours, edge pieces, or both (their crossings add up).
+struct PolygonInput {
+  std::span<const Contour> contours;
+  std::span<const EdgePiece> pieces;
+};
+
 template <class Sink>
-Status scan(std::span<const Contour> contours, PixelRect clip, const PolygonOptions& options,
-            Sink&& sink, ScanStats* stats) {
-  if (Status s = check_polygon(contours); !s) return s;
+Status scan(const PolygonInput& input, PixelRect clip, const PolygonOptions& options, Sink&& sink,
+            ScanStats* stats) {
+  if (Status s = check_polygon(input.contours); !s) return s;
+  if (Status s = check_edge_pieces(input.pieces); !s) return s;
   if (Status s = check_clip(clip); !s) return s;
   if (clip.empty()) return {};
+  if (options.algorithm == PolygonAlgorithm::half_space) {
+    std::vector<EdgePiece> pieces(input.pieces.begin(), input.pieces.end());
+    for (Contour c : input.contours)
+      for (std::size_t k = 0; k < c.size(); ++k)
+        pieces.push_back({c[k], c[(k + 1) % c.size()], c[k], c[(k + 1) % c.size()]});
+    detail::scan_half_space(
+        pieces, clip, options,
+        [&sink](Span span) {
+          auto write = sink(span.y);
+          write(span.x0, span.x1);
+        },
+        stats);
+    return {};
+  }
   Scanner scanner(clip, options, stats);
-  for (Contour c : contours)
+  for (Contour c : input.contours)
     scanner.add_contour(c);
+  for (const EdgePiece& piece : input.pieces)
+    scanner.add_piece(piece);
   scanner.run(sink);
   return {};
 }
@@ -409,6 +441,22 @@ Status check_polygon(std::span<const Contour> contours) {
                           " is not finite");
       }
     }
+  }
+  return {};
+}
+
+Status check_edge_pieces(std::span<const EdgePiece> pieces) {
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const EdgePiece& e = pieces[k];
+    for (double v : {e.from.x, e.from.y, e.to.x, e.to.y, e.line_from.x, e.line_from.y, e.line_to.x,
+                     e.line_to.y}) {
+      if (!std::isfinite(v))
+        return make_error("edge piece " + std::to_string(k) +
+                          " has a coordinate that is not finite");
+    }
+    if (e.from.y != e.to.y && e.line_from.y == e.line_to.y)
+      return make_error("edge piece " + std::to_string(k) +
+                        " is not horizontal but its supporting segment is");
   }
   return {};
 }
@@ -440,15 +488,16 @@ class SpanRowWriter {
   Span span_;
 };
 
-Status scan_polygon(std::span<const Contour> contours, PixelRect clip,
-                    const PolygonOptions& options, const std::function<void(Span)>& emit,
-                    ScanStats* stats) {
+namespace {
+
+Status scan_input(const PolygonInput& input, PixelRect clip, const PolygonOptions& options,
+                  const std::function<void(Span)>& emit, ScanStats* stats) {
   return scan(
-      contours, clip, options, [&](int j) { return SpanRowWriter(emit, j); }, stats);
+      input, clip, options, [&](int j) { return SpanRowWriter(emit, j); }, stats);
 }
 
-Status fill_polygon(Image& image, std::span<const Contour> contours, Rgba8 color,
-                    const PolygonOptions& options, ScanStats* stats) {
+Status fill_input(Image& image, const PolygonInput& input, Rgba8 color,
+                  const PolygonOptions& options, ScanStats* stats) {
   // The sinks hold the pixel base and stride by value: pixel stores are byte stores,
   // which may alias anything, and would otherwise force a reload of the image's fields
   // after every span.
@@ -459,7 +508,7 @@ Status fill_polygon(Image& image, std::span<const Contour> contours, Rgba8 color
     std::memcpy(&packed, &color, sizeof packed);
     const int last = image.width() - 1;
     return scan(
-        contours, image.bounds(), options,
+        input, image.bounds(), options,
         [base, stride, packed, last](int j) {
           auto* row = reinterpret_cast<unsigned char*>(base + std::size_t(j) * stride);
           return [row, packed, last](int x0, int x1) {
@@ -477,7 +526,7 @@ Status fill_polygon(Image& image, std::span<const Contour> contours, Rgba8 color
         stats);
   }
   return scan(
-      contours, image.bounds(), options,
+      input, image.bounds(), options,
       [base, stride, color](int j) {
         Rgba8* row = base + std::size_t(j) * stride;
         return [row, color](int x0, int x1) {
@@ -486,6 +535,29 @@ Status fill_polygon(Image& image, std::span<const Contour> contours, Rgba8 color
         };
       },
       stats);
+}
+
+}  // namespace
+
+Status scan_polygon(std::span<const Contour> contours, PixelRect clip,
+                    const PolygonOptions& options, const std::function<void(Span)>& emit,
+                    ScanStats* stats) {
+  return scan_input({contours, {}}, clip, options, emit, stats);
+}
+
+Status scan_edges(std::span<const EdgePiece> pieces, PixelRect clip, const PolygonOptions& options,
+                  const std::function<void(Span)>& emit, ScanStats* stats) {
+  return scan_input({{}, pieces}, clip, options, emit, stats);
+}
+
+Status fill_polygon(Image& image, std::span<const Contour> contours, Rgba8 color,
+                    const PolygonOptions& options, ScanStats* stats) {
+  return fill_input(image, {contours, {}}, color, options, stats);
+}
+
+Status fill_edges(Image& image, std::span<const EdgePiece> pieces, Rgba8 color,
+                  const PolygonOptions& options, ScanStats* stats) {
+  return fill_input(image, {{}, pieces}, color, options, stats);
 }
 
 }  // namespace rastrum::raster

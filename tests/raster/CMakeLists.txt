@@ -1,2 +1,2 @@
-rastrum_test(raster_tests SOURCES line_test.cpp polygon_test.cpp exact_predicate_test.cpp
+rastrum_test(raster_tests SOURCES line_test.cpp polygon_test.cpp
   LIBS rastrum::raster gmpxx gmp)

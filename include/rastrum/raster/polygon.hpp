@@ -28,6 +28,12 @@ namespace rastrum::raster {
 
 enum class FillRule { even_odd, nonzero };
 
+// How the pixels are found; both fill exactly the same pixels.
+enum class PolygonAlgorithm {
+  scanline,   // edge table and active edge list, incremental along each edge
+  half_space  // edge functions evaluated over the bounding box in blocks, as a GPU does
+};
+
 // A closed contour: the edge from the last point back to the first is implied.
 using Contour = std::span<const Point2d>;
 
@@ -36,6 +42,7 @@ struct PolygonOptions {
   // Reference path for testing: decide every crossing with the exact predicate instead of
   // the fixed-point fast path. Same spans, much slower.
   bool exact_only = false;
+  PolygonAlgorithm algorithm = PolygonAlgorithm::scanline;
 };
 
 // Counters from one scan conversion, for tests and benchmarks.
@@ -51,8 +58,23 @@ struct Span {
   friend constexpr bool operator==(Span, Span) = default;
 };
 
+// An edge given as a piece of a supporting segment that it lies on: the piece (from -> to)
+// says which scanlines the edge crosses (ymin <= j < ymax of the piece) and in which
+// direction, the supporting segment says where it crosses them. A clipped polygon's edges
+// are pieces of the original edges whose end points were rounded; filling them with the
+// original edges as supports keeps every crossing where the original polygon has it.
+// A set of pieces must form closed loops, as a polygon's edges do. A plain edge is its own
+// support: {a, b, a, b}.
+struct EdgePiece {
+  Point2d from, to;
+  Point2d line_from, line_to;
+  friend constexpr bool operator==(const EdgePiece&, const EdgePiece&) = default;
+};
+
 // Fails when a coordinate is not finite or a contour has fewer than 3 points.
 Status check_polygon(std::span<const Contour> contours);
+// Fails when a coordinate is not finite or a sloped piece has a horizontal support.
+Status check_edge_pieces(std::span<const EdgePiece> pieces);
 
 // Calls `emit` for each span of the polygon inside `clip`: rows bottom to top, spans left
 // to right within a row, and maximal (spans that touch are reported as one), so the list
@@ -61,9 +83,15 @@ Status scan_polygon(std::span<const Contour> contours, PixelRect clip,
                     const PolygonOptions& options, const std::function<void(Span)>& emit,
                     ScanStats* stats = nullptr);
 
+// The same for edge pieces.
+Status scan_edges(std::span<const EdgePiece> pieces, PixelRect clip, const PolygonOptions& options,
+                  const std::function<void(Span)>& emit, ScanStats* stats = nullptr);
+
 // Fills the polygon into the image (opaque colours replace, others blend "source over").
 Status fill_polygon(Image& image, std::span<const Contour> contours, Rgba8 color,
                     const PolygonOptions& options = {}, ScanStats* stats = nullptr);
+Status fill_edges(Image& image, std::span<const EdgePiece> pieces, Rgba8 color,
+                  const PolygonOptions& options = {}, ScanStats* stats = nullptr);
 inline Status fill_polygon(Image& image, std::span<const Point2d> points, Rgba8 color,
                            const PolygonOptions& options = {}, ScanStats* stats = nullptr) {
   Contour contour = points;

@@ -35,7 +35,7 @@ namespace rastrum::scene {
 using raster::FillRule;
 using raster::LineAlgorithm;
 
-enum class PolygonAlgorithm { scanline, half_space };
+using raster::PolygonAlgorithm;
 
 inline constexpr Rgba8 kDefaultBackground{0, 0, 0, 255};
 inline constexpr Rgba8 kDefaultColor{255, 255, 255, 255};

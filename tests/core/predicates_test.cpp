@@ -1,4 +1,4 @@
-#include "raster/exact_predicate_p.hpp"
+#include "rastrum/core/predicates.hpp"
 
 #include <gmpxx.h>
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <random>
 
-namespace rastrum::raster::detail {
+namespace rastrum {
 namespace {
 
 int oracle(double a, double b, double c, double d, double e, double f, double g, double h) {
@@ -65,4 +65,30 @@ TEST(ExactPredicate, GridInputsNeedNoRationals) {
 }
 
 }  // namespace
-}  // namespace rastrum::raster::detail
+}  // namespace rastrum
+
+namespace rastrum {
+namespace {
+
+TEST(Orient2d, AgreesWithRationalsNearCollinearPoints) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int t = 0; t < 20000; ++t) {
+    Point2d a{unit(rng) * 1000, unit(rng) * 1000}, b{unit(rng) * 1000, unit(rng) * 1000};
+    const double s = (unit(rng) + 1) / 2;
+    // A point on the segment, rounded, then nudged by a few units in the last place.
+    Point2d c{a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)};
+    for (int k = int(rng() % 4); k > 0; --k)
+      c.x = std::nextafter(c.x, (rng() & 1) ? 1e9 : -1e9);
+    const mpq_class det = (mpq_class(b.x) - mpq_class(a.x)) * (mpq_class(c.y) - mpq_class(a.y)) -
+                          (mpq_class(b.y) - mpq_class(a.y)) * (mpq_class(c.x) - mpq_class(a.x));
+    ASSERT_EQ(orient2d(a, b, c), sgn(det));
+    ASSERT_EQ(orient2d(b, a, c), -sgn(det));
+  }
+  EXPECT_EQ(orient2d({0, 0}, {1, 0}, {0, 1}), 1);
+  EXPECT_EQ(orient2d({0, 0}, {1, 0}, {0, -1}), -1);
+  EXPECT_EQ(orient2d({0, 0}, {1, 1}, {3, 3}), 0);
+}
+
+}  // namespace
+}  // namespace rastrum

@@ -1,5 +1,8 @@
-// Exactness in two stages.
+// Exactness in three stages.
 //
+// 0. A floating-point filter (Shewchuk's error bound for orient2d): when the rounded result
+//    is farther from zero than its worst-case error, its sign is the exact one. This settles
+//    almost every generic input in a few flops.
 // 1. In doubles, when every operation can be shown to be exact: each difference is checked
 //    with the error term of Knuth's two-sum (zero means the rounded difference is the exact
 //    one) and each product with a fused multiply-add (a * b - fl(a * b) computed exactly).
@@ -9,13 +12,13 @@
 // 2. Otherwise with GMP rationals, which hold every finite double exactly. Slow (around a
 //    microsecond) but only reached when a crossing lies within a rounding error of a
 //    pixel's sample point for coordinates that are not on a coarse grid.
-#include "raster/exact_predicate_p.hpp"
+#include "rastrum/core/predicates.hpp"
 
 #include <gmp.h>
 
 #include <cmath>
 
-namespace rastrum::raster::detail {
+namespace rastrum {
 namespace {
 
 constexpr double kTiny = 0x1p-400;
@@ -72,6 +75,14 @@ int rational_sign(double a, double b, double c, double d, double e, double f, do
 int sign_of_product_difference(double a, double b, double c, double d, double e, double f, double g,
                                double h, bool* used_rationals) {
   if (used_rationals) *used_rationals = false;
+  {
+    const double t1 = (a - b) * (c - d), t2 = (e - f) * (g - h);
+    const double det = t1 - t2, magnitude = std::fabs(t1) + std::fabs(t2);
+    // (3 + 16u) u, u = 2^-53; magnitudes away from the underflow and overflow ranges.
+    constexpr double kBound = (3.0 + 16.0 * 0x1p-53) * 0x1p-53;
+    if (magnitude >= 0x1p-900 && magnitude <= 0x1p1000 && std::fabs(det) > kBound * magnitude)
+      return sign(det);
+  }
   bool inputs_safe = safe_magnitude(a) && safe_magnitude(b) && safe_magnitude(c) &&
                      safe_magnitude(d) && safe_magnitude(e) && safe_magnitude(f) &&
                      safe_magnitude(g) && safe_magnitude(h);
@@ -85,4 +96,4 @@ int sign_of_product_difference(double a, double b, double c, double d, double e,
   return rational_sign(a, b, c, d, e, f, g, h);
 }
 
-}  // namespace rastrum::raster::detail
+}  // namespace rastrum

@@ -1,0 +1,13 @@
+// rastrum clip-line (placeholder until the command lands)
+#include <memory>
+
+#include "commands.hpp"
+
+namespace rastrum::cli {
+
+Command add_clip_line_command(CLI::App& program) {
+  CLI::App* app = program.add_subcommand("clip-line", "(in progress)");
+  return {app, [] { return kExitFailure; }};
+}
+
+}  // namespace rastrum::cli
