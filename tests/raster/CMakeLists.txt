@@ -1,2 +1,3 @@
 rastrum_test(raster_tests SOURCES line_test.cpp polygon_test.cpp
   LIBS rastrum::raster gmpxx gmp)
+rastrum_test(fill_tests SOURCES fill_test.cpp LIBS rastrum::raster)

@@ -1,0 +1,396 @@
+// Scanline seed fill (Heckbert's span algorithm, with the parent's extent skipped).
+//
+// The region is described by a predicate "inside" on pixels that only ever turns false:
+// either the written colour is itself outside the region (a flood fill that changes the
+// colour, a boundary fill with the boundary colour), or a visited mask removes filled
+// pixels. Every filled run is maximal (its left and right neighbours are not inside), and
+// is filled once; each fill pushes at most three pending spans (the row beyond it, and the
+// two parts of the row behind it that its parent did not cover), so the work list never
+// holds more than 3 * (spans filled) + 2 entries. LIFO order keeps it far smaller in
+// practice (FillStats::peak_pending reports it).
+#include "rastrum/raster/fill.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <new>
+#include <string>
+#include <utility>
+#include <vector>
+
+#if defined(__SSE2__) && !defined(RASTRUM_FILL_PORTABLE)
+#include <emmintrin.h>
+#define RASTRUM_FILL_SSE2 1
+#endif
+
+namespace rastrum::raster {
+namespace {
+
+using Word = std::uint32_t;
+
+Word word_of(Rgba8 c) {
+  return std::bit_cast<Word>(c);
+}
+
+// ---------------------------------------------------------------------------------------
+// Run scanning on 32-bit pixels. kStopOnEqual selects what ends the scan: a pixel equal to
+// `key` (true) or one that differs from it (false).
+
+// First i in [x, end) where (row[i] == key) == kStopOnEqual; `end` when there is none.
+template <bool kStopOnEqual>
+int scan_right(const Rgba8* row, int x, int end, Word key) {
+#ifdef RASTRUM_FILL_SSE2
+  const __m128i keys = _mm_set1_epi32(static_cast<int>(key));
+  for (; end - x >= 4; x += 4) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x));
+    unsigned equal = unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(v, keys))));
+    const unsigned stop = kStopOnEqual ? equal : equal ^ 0xFu;
+    if (stop != 0) return x + std::countr_zero(stop);
+  }
+#endif
+  for (; x < end; ++x) {
+    if ((word_of(row[x]) == key) == kStopOnEqual) return x;
+  }
+  return end;
+}
+
+// Largest i in [begin, x] where (row[i] == key) == kStopOnEqual; `begin - 1` when none.
+template <bool kStopOnEqual>
+int scan_left(const Rgba8* row, int x, int begin, Word key) {
+#ifdef RASTRUM_FILL_SSE2
+  const __m128i keys = _mm_set1_epi32(static_cast<int>(key));
+  for (; x - begin >= 3; x -= 4) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + x - 3));
+    unsigned equal = unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(v, keys))));
+    const unsigned stop = kStopOnEqual ? equal : equal ^ 0xFu;
+    if (stop != 0) return x - 3 + (31 - std::countl_zero(stop));
+  }
+#endif
+  for (; x >= begin; --x) {
+    if ((word_of(row[x]) == key) == kStopOnEqual) return x;
+  }
+  return begin - 1;
+}
+
+// ---------------------------------------------------------------------------------------
+// Bit scanning in one row of the visited mask (bit b stands for pixel xmin + b).
+
+using MaskWord = std::uint64_t;
+
+// First b in [from, to) whose bit equals `value`; `to` when there is none.
+int find_bit(const MaskWord* words, int from, int to, bool value) {
+  while (from < to) {
+    MaskWord w = words[from >> 6];
+    if (!value) w = ~w;
+    w &= ~MaskWord(0) << (from & 63);
+    if (w != 0) return std::min(to, (from & ~63) + std::countr_zero(w));
+    from = (from & ~63) + 64;
+  }
+  return to;
+}
+
+// Largest b in [lower, from] whose bit equals `value`; `lower - 1` when there is none.
+int find_bit_left(const MaskWord* words, int from, int lower, bool value) {
+  while (from >= lower) {
+    MaskWord w = words[from >> 6];
+    if (!value) w = ~w;
+    w &= ~MaskWord(0) >> (63 - (from & 63));
+    if (w != 0) return std::max(lower - 1, (from & ~63) + 63 - std::countl_zero(w));
+    from = (from & ~63) - 1;
+  }
+  return lower - 1;
+}
+
+void set_bits(MaskWord* words, int from, int to) {
+  for (; from < to && (from & 63) != 0; ++from)
+    words[from >> 6] |= MaskWord(1) << (from & 63);
+  for (; to - from >= 64; from += 64)
+    words[from >> 6] = ~MaskWord(0);
+  for (; from < to; ++from)
+    words[from >> 6] |= MaskWord(1) << (from & 63);
+}
+
+// ---------------------------------------------------------------------------------------
+// Regions. Each answers, on row y and half-open ranges of x:
+//   find_inside(y, x, end): first inside pixel in [x, end), else end;
+//   run_end(y, x, end):     first pixel in [x, end) that is not inside, else end;
+//   run_begin(y, x, begin): smallest l >= begin with [l, x] all inside (x is inside);
+//   fill(y, l, r):          writes [l, r), after which those pixels are not inside.
+
+// The written colour is outside the region, so the pixels themselves record the visit.
+// Inside: the pixel equals `key` (kInsideEqual) or differs from it.
+template <bool kInsideEqual>
+class KeyedRegion {
+ public:
+  KeyedRegion(Image& image, Word key, Rgba8 out)
+      : base_(image.pixels().data()), stride_(image.stride()), key_(key), out_(out) {}
+
+  int find_inside(int y, int x, int end) const {
+    return scan_right<kInsideEqual>(row(y), x, end, key_);
+  }
+  int run_end(int y, int x, int end) const {
+    return scan_right<!kInsideEqual>(row(y), x, end, key_);
+  }
+  int run_begin(int y, int x, int begin) const {
+    return scan_left<!kInsideEqual>(row(y), x, begin, key_) + 1;
+  }
+  void fill(int y, int l, int r) { std::fill(row(y) + l, row(y) + r, out_); }
+
+ private:
+  Rgba8* row(int y) const { return base_ + std::ptrdiff_t(y) * stride_; }
+  Rgba8* base_;
+  std::ptrdiff_t stride_;
+  Word key_;
+  Rgba8 out_;
+};
+
+// The written colour may still look inside, so a mask of visited pixels (one bit each,
+// over the limit rectangle) removes them. Inside: not visited, and the pixel equals `key`
+// (kInsideEqual) or differs from it. Each pixel is written once, by put_pixel.
+template <bool kInsideEqual>
+class MaskedRegion {
+ public:
+  MaskedRegion(Image& image, Word key, Rgba8 color, int xmin, int ymin, int width, int height)
+      : base_(image.pixels().data()),
+        stride_(image.stride()),
+        key_(key),
+        color_(color),
+        xmin_(xmin),
+        ymin_(ymin),
+        words_per_row_((std::size_t(width) + 63) / 64),
+        mask_(words_per_row_ * std::size_t(height), 0) {}
+
+  int find_inside(int y, int x, int end) const {
+    const MaskWord* m = mask_row(y);
+    int b = x - xmin_;
+    const int b_end = end - xmin_;
+    while (b < b_end) {
+      b = find_bit(m, b, b_end, false);  // an unvisited stretch starts here
+      if (b >= b_end) break;
+      const int stretch_end = find_bit(m, b, b_end, true);
+      const int found =
+          scan_right<kInsideEqual>(row(y), b + xmin_, stretch_end + xmin_, key_) - xmin_;
+      if (found < stretch_end) return found + xmin_;
+      b = stretch_end;
+    }
+    return end;
+  }
+  int run_end(int y, int x, int end) const {
+    const int unvisited_end = find_bit(mask_row(y), x - xmin_, end - xmin_, true) + xmin_;
+    return scan_right<!kInsideEqual>(row(y), x, unvisited_end, key_);
+  }
+  int run_begin(int y, int x, int begin) const {
+    const int unvisited_begin =
+        find_bit_left(mask_row(y), x - xmin_, begin - xmin_, true) + 1 + xmin_;
+    return scan_left<!kInsideEqual>(row(y), x, unvisited_begin, key_) + 1;
+  }
+  void fill(int y, int l, int r) {
+    Rgba8* p = row(y);
+    for (int x = l; x < r; ++x)
+      put_pixel(p[x], color_);
+    set_bits(mask_row(y), l - xmin_, r - xmin_);
+  }
+
+ private:
+  Rgba8* row(int y) const { return base_ + std::ptrdiff_t(y) * stride_; }
+  const MaskWord* mask_row(int y) const {
+    return mask_.data() + std::size_t(y - ymin_) * words_per_row_;
+  }
+  MaskWord* mask_row(int y) { return mask_.data() + std::size_t(y - ymin_) * words_per_row_; }
+
+  Rgba8* base_;
+  std::ptrdiff_t stride_;
+  Word key_;
+  Rgba8 color_;
+  int xmin_, ymin_;
+  std::size_t words_per_row_;
+  std::vector<MaskWord> mask_;
+};
+
+// ---------------------------------------------------------------------------------------
+// The span fill itself.
+
+// Limit rectangle clipped to the image, half-open: xbegin <= x < xend, ybegin <= y < yend.
+struct Bounds {
+  int xbegin, xend, ybegin, yend;
+};
+
+// Row `row` is to be explored within [begin, end); the run [parent_begin, parent_end) of row
+// `row - dir` is filled, and so are its neighbours in `row` wherever it has been explored.
+struct PendingSpan {
+  std::int32_t row, dir;
+  std::int32_t parent_begin, parent_end;
+  std::int32_t begin, end;
+};
+
+template <class Region>
+void span_fill(Region& region, const Bounds& bounds, int seed_x, int seed_y,
+               Connectivity connectivity, FillStats& stats) {
+  // 8-connectivity reaches one pixel further on each side in the rows above and below.
+  const int reach = connectivity == Connectivity::eight ? 1 : 0;
+  std::vector<PendingSpan> pending;
+  auto note_run = [&](int l, int r) {
+    stats.pixels += std::uint64_t(r - l);
+    ++stats.spans;
+  };
+  auto push = [&](PendingSpan s) {
+    pending.push_back(s);
+    stats.peak_pending = std::max<std::uint64_t>(stats.peak_pending, pending.size());
+  };
+
+  const int seed_begin = region.run_begin(seed_y, seed_x, bounds.xbegin);
+  const int seed_end = region.run_end(seed_y, seed_x + 1, bounds.xend);
+  region.fill(seed_y, seed_begin, seed_end);
+  note_run(seed_begin, seed_end);
+  for (const int dir : {1, -1}) {
+    const int next = seed_y + dir;
+    if (next >= bounds.ybegin && next < bounds.yend) {
+      push({next, dir, seed_begin, seed_end, seed_begin - reach, seed_end + reach});
+    }
+  }
+
+  while (!pending.empty()) {
+    const PendingSpan s = pending.back();
+    pending.pop_back();
+    const int window_begin = std::max(s.begin, bounds.xbegin);
+    const int window_end = std::min(s.end, bounds.xend);
+    int x = window_begin;
+    while (x < window_end) {
+      x = region.find_inside(s.row, x, window_end);
+      if (x >= window_end) break;
+      // Only the first run can reach left of the window: elsewhere pixel x - 1 was seen
+      // not to be inside.
+      const int l = x == window_begin ? region.run_begin(s.row, x, bounds.xbegin) : x;
+      const int r = region.run_end(s.row, x + 1, bounds.xend);
+      region.fill(s.row, l, r);
+      note_run(l, r);
+
+      const int next = s.row + s.dir;
+      if (next >= bounds.ybegin && next < bounds.yend) {
+        push({next, s.dir, l, r, l - reach, r + reach});
+      }
+      // Behind: the neighbours [l - reach, r + reach) of row - dir, less the parent run
+      // (filled) and the pixels just outside it (not inside, since runs are maximal).
+      const int back = s.row - s.dir;
+      if (l - reach < s.parent_begin - 1) {
+        push({back, -s.dir, l, r, l - reach, s.parent_begin - 1});
+      }
+      if (r + reach > s.parent_end + 1) {
+        push({back, -s.dir, l, r, s.parent_end + 1, r + reach});
+      }
+      x = r + 1;  // pixel r is not inside
+    }
+  }
+}
+
+std::string describe_rect(std::int64_t xmin, std::int64_t xmax, std::int64_t ymin,
+                          std::int64_t ymax) {
+  return std::to_string(xmin) + " <= i <= " + std::to_string(xmax) + ", " + std::to_string(ymin) +
+         " <= j <= " + std::to_string(ymax);
+}
+
+// Clips the limit to the image and checks that the seed lies in both.
+Result<Bounds> fill_bounds(const char* function, const Image& image, Point2i seed,
+                           PixelRect limit) {
+  const std::string at = std::string(function) + ": seed (" + std::to_string(seed.x) + ", " +
+                         std::to_string(seed.y) + ")";
+  if (!image.bounds().contains(seed.x, seed.y)) {
+    const PixelRect b = image.bounds();
+    return make_error(at + " lies outside the " + std::to_string(image.width()) + " x " +
+                      std::to_string(image.height()) + " image (" +
+                      describe_rect(b.xmin, b.xmax, b.ymin, b.ymax) + ")");
+  }
+  const PixelRect b = image.bounds();
+  const PixelRect clipped{std::max(limit.xmin, b.xmin), std::max(limit.ymin, b.ymin),
+                          std::min(limit.xmax, b.xmax), std::min(limit.ymax, b.ymax)};
+  if (!clipped.contains(seed.x, seed.y)) {
+    return make_error(at + " lies outside the limit rectangle (" +
+                      describe_rect(limit.xmin, limit.xmax, limit.ymin, limit.ymax) + ")");
+  }
+  return Bounds{int(clipped.xmin), int(clipped.xmax) + 1, int(clipped.ymin), int(clipped.ymax) + 1};
+}
+
+template <class Region, class... Args>
+Status run_fill(const char* function, const Bounds& bounds, Point2i seed, Connectivity connectivity,
+                FillStats& stats, Args&&... region_args) {
+  try {
+    Region region(std::forward<Args>(region_args)...);
+    span_fill(region, bounds, int(seed.x), int(seed.y), connectivity, stats);
+  } catch (const std::bad_alloc&) {
+    return make_error(std::string(function) +
+                      ": out of memory for the work list or the visited mask (the image may "
+                      "be partly filled)");
+  }
+  return {};
+}
+
+Status check_connectivity(const char* function, Connectivity connectivity) {
+  if (connectivity == Connectivity::four || connectivity == Connectivity::eight) return {};
+  return make_error(std::string(function) + ": connectivity " +
+                    std::to_string(static_cast<int>(connectivity)) + " is neither 4 nor 8");
+}
+
+}  // namespace
+
+Status flood_fill(Image& image, Point2i seed, Rgba8 color, Connectivity connectivity,
+                  FillStats* stats) {
+  return flood_fill(image, seed, color, connectivity, image.bounds(), stats);
+}
+
+Status flood_fill(Image& image, Point2i seed, Rgba8 color, Connectivity connectivity,
+                  PixelRect limit, FillStats* stats) {
+  constexpr const char* kName = "flood_fill";
+  FillStats local;
+  FillStats& st = stats ? *stats : local;
+  st = {};
+  if (Status s = check_connectivity(kName, connectivity); !s) return s;
+  Result<Bounds> bounds = fill_bounds(kName, image, seed, limit);
+  if (!bounds) return bounds.error();
+
+  const Rgba8 target = image.at(int(seed.x), int(seed.y));
+  // Every pixel of the region has the target colour, so all become the same colour.
+  Rgba8 written = target;
+  put_pixel(written, color);
+  if (written != target) {
+    return run_fill<KeyedRegion<true>>(kName, *bounds, seed, connectivity, st, image,
+                                       word_of(target), written);
+  }
+  // The image will not change; only the statistics need the region.
+  if (!stats) return {};
+  st.used_visited_mask = true;
+  const Bounds& b = *bounds;
+  return run_fill<MaskedRegion<true>>(kName, b, seed, connectivity, st, image, word_of(target),
+                                      color, b.xbegin, b.ybegin, b.xend - b.xbegin,
+                                      b.yend - b.ybegin);
+}
+
+Status boundary_fill(Image& image, Point2i seed, Rgba8 boundary, Rgba8 color,
+                     Connectivity connectivity, FillStats* stats) {
+  return boundary_fill(image, seed, boundary, color, connectivity, image.bounds(), stats);
+}
+
+Status boundary_fill(Image& image, Point2i seed, Rgba8 boundary, Rgba8 color,
+                     Connectivity connectivity, PixelRect limit, FillStats* stats) {
+  constexpr const char* kName = "boundary_fill";
+  FillStats local;
+  FillStats& st = stats ? *stats : local;
+  st = {};
+  if (Status s = check_connectivity(kName, connectivity); !s) return s;
+  Result<Bounds> bounds = fill_bounds(kName, image, seed, limit);
+  if (!bounds) return bounds.error();
+
+  if (image.at(int(seed.x), int(seed.y)) == boundary) return {};  // the seed is on the boundary
+  if (color == boundary && color.opaque()) {
+    // Filled pixels take the boundary colour and so leave the region by themselves.
+    return run_fill<KeyedRegion<false>>(kName, *bounds, seed, connectivity, st, image,
+                                        word_of(boundary), boundary);
+  }
+  st.used_visited_mask = true;
+  const Bounds& b = *bounds;
+  return run_fill<MaskedRegion<false>>(kName, b, seed, connectivity, st, image, word_of(boundary),
+                                       color, b.xbegin, b.ybegin, b.xend - b.xbegin,
+                                       b.yend - b.ybegin);
+}
+
+}  // namespace rastrum::raster
