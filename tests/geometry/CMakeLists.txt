@@ -1,3 +1,8 @@
 rastrum_test(geometry_tests SOURCES polygon2_test.cpp
   LIBS rastrum::geometry gmpxx gmp)
 rastrum_test(transform2d_tests SOURCES transform2d_test.cpp LIBS rastrum::geometry gmpxx gmp)
+# Clipping tests use GEOS as the oracle (a test-only dependency).
+pkg_check_modules(GEOS REQUIRED IMPORTED_TARGET geos)
+# Weiler-Atherton against GEOS as the oracle.
+rastrum_test(weiler_atherton_tests SOURCES weiler_atherton_test.cpp
+  LIBS rastrum::geometry gmpxx gmp PkgConfig::GEOS)
