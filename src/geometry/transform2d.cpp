@@ -8,8 +8,10 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 
+#include "geometry/transform2d_p.hpp"
 #include "rastrum/core/predicates.hpp"
 
 namespace rastrum::geometry {
@@ -195,7 +197,9 @@ Result<Mat3> reflection(Point2d p0, Point2d p1) {
   return about_point(m, p0);
 }
 
-Result<Mat3> affine_from_points(std::span<const Point2d, 3> from, std::span<const Point2d, 3> to) {
+namespace {
+
+Status check_three_points(std::span<const Point2d, 3> from, std::span<const Point2d, 3> to) {
   for (int i = 0; i < 3; ++i) {
     if (!finite(from[i]))
       return make_error("map: from[" + std::to_string(i) + "] is not a finite point");
@@ -206,6 +210,79 @@ Result<Mat3> affine_from_points(std::span<const Point2d, 3> from, std::span<cons
     return make_error(
         "map: the three `from` points are collinear, so no affine map takes them "
         "to three given points");
+  return {};
+}
+
+// Inputs in [2^-200, 2^200] (or zero) keep every product below of at most three factors
+// and its rounding error in the normal range, so the error terms below are exact.
+bool grid_magnitude(double v) {
+  const double m = std::fabs(v);
+  return m == 0 || (m >= 0x1p-200 && m <= 0x1p200);
+}
+
+// a + b rounded, and whether that is exact (Knuth's two-sum error term is zero).
+bool exact_sum(double a, double b, double& sum) {
+  sum = a + b;
+  const double b_part = sum - a;
+  const double a_part = sum - b_part;
+  return (a - a_part) + (b - b_part) == 0;
+}
+
+bool exact_product(double a, double b, double& product) {
+  product = a * b;
+  return std::fma(a, b, -product) == 0;
+}
+
+}  // namespace
+
+namespace detail {
+
+std::optional<Mat3> affine_from_points_in_doubles(std::span<const Point2d, 3> from,
+                                                  std::span<const Point2d, 3> to) {
+  for (int i = 0; i < 3; ++i)
+    if (!grid_magnitude(from[i].x) || !grid_magnitude(from[i].y) || !grid_magnitude(to[i].x) ||
+        !grid_magnitude(to[i].y))
+      return std::nullopt;
+  // The same Cramer's rule as the rational path, each step checked to be exact; then every
+  // coefficient is one division, which IEEE arithmetic rounds to nearest, ties to even.
+  bool exact = true;
+  auto sub = [&exact](double a, double b) {
+    double r;
+    exact = exact_sum(a, -b, r) && exact;
+    return r;
+  };
+  auto mul = [&exact](double a, double b) {
+    double r;
+    exact = exact_product(a, b, r) && exact;
+    return r;
+  };
+  const double e1x = sub(from[1].x, from[0].x), e1y = sub(from[1].y, from[0].y);
+  const double e2x = sub(from[2].x, from[0].x), e2y = sub(from[2].y, from[0].y);
+  const double det = sub(mul(e1x, e2y), mul(e1y, e2x));
+  std::array<double, 6> coefficients{};
+  for (int axis = 0; axis < 2; ++axis) {
+    auto coordinate = [axis](Point2d p) { return axis == 0 ? p.x : p.y; };
+    const double t0 = coordinate(to[0]);
+    const double g1 = sub(coordinate(to[1]), t0), g2 = sub(coordinate(to[2]), t0);
+    const double a_numerator = sub(mul(g1, e2y), mul(g2, e1y));
+    const double b_numerator = sub(mul(g2, e1x), mul(g1, e2x));
+    // c = t0 - a f0.x - b f0.y over the common denominator.
+    const double c_numerator =
+        sub(sub(mul(t0, det), mul(a_numerator, from[0].x)), mul(b_numerator, from[0].y));
+    coefficients[3 * axis] = a_numerator / det;
+    coefficients[3 * axis + 1] = b_numerator / det;
+    coefficients[3 * axis + 2] = c_numerator / det;
+  }
+  if (!exact || det == 0) return std::nullopt;
+  const Mat3 m = Mat3::affine(coefficients[0], coefficients[1], coefficients[2], coefficients[3],
+                              coefficients[4], coefficients[5]);
+  if (!is_finite(m)) return std::nullopt;  // the rational path reports the overflow
+  return m;
+}
+
+Result<Mat3> affine_from_points_rational(std::span<const Point2d, 3> from,
+                                         std::span<const Point2d, 3> to) {
+  if (Status valid = check_three_points(from, to); !valid) return valid.error();
   // Cramer's rule in exact rationals. With e1 = f1 - f0, e2 = f2 - f0 and D = cross(e1, e2),
   // the linear row (a, b) for each output axis solves a e_i.x + b e_i.y = g_i, the
   // differences of the targets; then c = t0 - a f0.x - b f0.y.
@@ -247,6 +324,15 @@ Result<Mat3> affine_from_points(std::span<const Point2d, 3> from, std::span<cons
   }
   return Mat3::affine(coefficients[0], coefficients[1], coefficients[2], coefficients[3],
                       coefficients[4], coefficients[5]);
+}
+
+}  // namespace detail
+
+Result<Mat3> affine_from_points(std::span<const Point2d, 3> from, std::span<const Point2d, 3> to) {
+  if (Status valid = check_three_points(from, to); !valid) return valid.error();
+  // Integer and other grid coordinates are solved exactly in doubles; the rest in rationals.
+  if (auto fast = detail::affine_from_points_in_doubles(from, to)) return *fast;
+  return detail::affine_from_points_rational(from, to);
 }
 
 Mat3 compose(std::span<const Mat3> in_order_of_application) {

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "geometry/transform2d_p.hpp"
 #include "rastrum/core/predicates.hpp"
 #include "rastrum/geometry/polygon2.hpp"
 
@@ -458,6 +459,51 @@ TEST(AffineFromPoints, NearlyCollinearPointsSucceed) {
     ++checked;
   }
   EXPECT_GT(checked, 1000);
+}
+
+TEST(AffineFromPoints, FastPathAgreesWithRationals) {
+  // The exact-in-doubles path must give the rational path's bits whenever it answers.
+  Random random(21);
+  int fast = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::array<Point2d, 6> points;
+    const int kind = trial % 4;
+    for (Point2d& p : points) {
+      switch (kind) {
+        case 0:  // integers up to 2^16: every step provably exact
+          p = random.integer_point(1 << 16);
+          break;
+        case 1:  // halves and quarters
+          p = {random.integer(-4000, 4000) / 4.0, random.integer(-4000, 4000) / 4.0};
+          break;
+        case 2:  // large integers: some products are inexact
+          p = {double(random.integer(-(1 << 30), 1 << 30)) * (1 << 10),
+               double(random.integer(-(1 << 30), 1 << 30))};
+          break;
+        default:  // arbitrary doubles
+          p = random.point();
+          break;
+      }
+    }
+    const std::span<const Point2d, 3> from(points.data(), 3), to(points.data() + 3, 3);
+    if (orient2d(from[0], from[1], from[2]) == 0) continue;
+    auto reference = detail::affine_from_points_rational(from, to);
+    ASSERT_TRUE(reference.ok());
+    auto quick = detail::affine_from_points_in_doubles(from, to);
+    if (kind <= 1) {
+      EXPECT_TRUE(quick.has_value()) << trial;
+    }
+    if (!quick) continue;
+    ++fast;
+    EXPECT_EQ(*quick, *reference) << trial;
+    EXPECT_EQ(*affine_from_points(from, to), *reference);
+  }
+  EXPECT_GE(fast, 10000);  // all the grid cases; the large integers and arbitrary doubles decline
+  // Decimal fractions are not on a grid the doubles can multiply exactly.
+  const std::array<Point2d, 3> from{{{0.1, 0.3}, {0.7, 0.2}, {0.3, 0.9}}};
+  const std::array<Point2d, 3> to{{{0.5, 0.1}, {0.2, 0.6}, {0.4, 0.4}}};
+  EXPECT_FALSE(detail::affine_from_points_in_doubles(from, to).has_value());
+  EXPECT_EQ(*affine_from_points(from, to), *detail::affine_from_points_rational(from, to));
 }
 
 TEST(AffineFromPoints, HugeCoefficientsAreAnError) {

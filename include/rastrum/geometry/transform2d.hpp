@@ -59,7 +59,9 @@ Result<Mat3> reflection(Point2d p0, Point2d p1);
 // from the exact rational solution and each rounded once to the nearest double (ties to
 // even), so a map whose solution is representable is found exactly. Fails when the `from`
 // points are collinear (decided exactly with orient2d: nearly collinear points succeed),
-// when a coordinate is not finite, or when a coefficient exceeds the double range.
+// when a coordinate is not finite, or when a coefficient exceeds the double range. Integer
+// and other grid coordinates are solved in doubles, each step proven exact (the same bits);
+// the rest with GMP rationals.
 Result<Mat3> affine_from_points(std::span<const Point2d, 3> from, std::span<const Point2d, 3> to);
 
 // T(about) * m * T(-about): the transformation m performed with `about` as the origin.
