@@ -3,11 +3,10 @@
 // The region is described by a predicate "inside" on pixels that only ever turns false:
 // either the written colour is itself outside the region (a flood fill that changes the
 // colour, a boundary fill with the boundary colour), or a visited mask removes filled
-// pixels. Every filled run is maximal (its left and right neighbours are not inside), and
-// is filled once; each fill pushes at most three pending spans (the row beyond it, and the
-// two parts of the row behind it that its parent did not cover), so the work list never
-// holds more than 3 * (spans filled) + 2 entries. LIFO order keeps it far smaller in
-// practice (FillStats::peak_pending reports it).
+// pixels. Every filled run is maximal (its left and right neighbours are not inside) and is
+// filled as soon as it is found, then queued once; taken from the queue, it explores the
+// row beyond it and the parts of the row behind it that its parent run did not cover. So
+// the work list holds filled runs, at most one entry (24 bytes) per span of the region.
 #include "rastrum/raster/fill.hpp"
 
 #include <algorithm>
@@ -216,12 +215,12 @@ struct Bounds {
   int xbegin, xend, ybegin, yend;
 };
 
-// Row `row` is to be explored within [begin, end); the run [parent_begin, parent_end) of row
-// `row - dir` is filled, and so are its neighbours in `row` wherever it has been explored.
-struct PendingSpan {
+// A filled run [begin, end) of row `row`, found from the run [parent_begin, parent_end) of
+// row `row - dir`; its neighbours in the rows above and below are yet to be explored.
+struct FilledSpan {
   std::int32_t row, dir;
-  std::int32_t parent_begin, parent_end;
   std::int32_t begin, end;
+  std::int32_t parent_begin, parent_end;
 };
 
 template <class Region>
@@ -229,57 +228,57 @@ void span_fill(Region& region, const Bounds& bounds, int seed_x, int seed_y,
                Connectivity connectivity, FillStats& stats) {
   // 8-connectivity reaches one pixel further on each side in the rows above and below.
   const int reach = connectivity == Connectivity::eight ? 1 : 0;
-  std::vector<PendingSpan> pending;
-  auto note_run = [&](int l, int r) {
-    stats.pixels += std::uint64_t(r - l);
-    ++stats.spans;
-  };
-  auto push = [&](PendingSpan s) {
-    pending.push_back(s);
+  std::vector<FilledSpan> pending;
+
+  // Fills every run of row `row` that meets [window_begin, window_end) and queues it.
+  auto explore = [&](int row, int window_begin, int window_end, int dir, int parent_begin,
+                     int parent_end) {
+    window_begin = std::max(window_begin, bounds.xbegin);
+    window_end = std::min(window_end, bounds.xend);
+    int x = window_begin;
+    while (x < window_end) {
+      x = region.find_inside(row, x, window_end);
+      if (x >= window_end) break;
+      // Only the first run can reach left of the window: elsewhere pixel x - 1 was seen
+      // not to be inside.
+      const int l = x == window_begin ? region.run_begin(row, x, bounds.xbegin) : x;
+      const int r = region.run_end(row, x + 1, bounds.xend);
+      region.fill(row, l, r);
+      stats.pixels += std::uint64_t(r - l);
+      ++stats.spans;
+      pending.push_back({row, dir, l, r, parent_begin, parent_end});
+      x = r + 1;  // pixel r is not inside
+    }
     stats.peak_pending = std::max<std::uint64_t>(stats.peak_pending, pending.size());
   };
 
   const int seed_begin = region.run_begin(seed_y, seed_x, bounds.xbegin);
   const int seed_end = region.run_end(seed_y, seed_x + 1, bounds.xend);
   region.fill(seed_y, seed_begin, seed_end);
-  note_run(seed_begin, seed_end);
+  stats.pixels += std::uint64_t(seed_end - seed_begin);
+  ++stats.spans;
   for (const int dir : {1, -1}) {
     const int next = seed_y + dir;
     if (next >= bounds.ybegin && next < bounds.yend) {
-      push({next, dir, seed_begin, seed_end, seed_begin - reach, seed_end + reach});
+      explore(next, seed_begin - reach, seed_end + reach, dir, seed_begin, seed_end);
     }
   }
 
   while (!pending.empty()) {
-    const PendingSpan s = pending.back();
+    const FilledSpan s = pending.back();
     pending.pop_back();
-    const int window_begin = std::max(s.begin, bounds.xbegin);
-    const int window_end = std::min(s.end, bounds.xend);
-    int x = window_begin;
-    while (x < window_end) {
-      x = region.find_inside(s.row, x, window_end);
-      if (x >= window_end) break;
-      // Only the first run can reach left of the window: elsewhere pixel x - 1 was seen
-      // not to be inside.
-      const int l = x == window_begin ? region.run_begin(s.row, x, bounds.xbegin) : x;
-      const int r = region.run_end(s.row, x + 1, bounds.xend);
-      region.fill(s.row, l, r);
-      note_run(l, r);
-
-      const int next = s.row + s.dir;
-      if (next >= bounds.ybegin && next < bounds.yend) {
-        push({next, s.dir, l, r, l - reach, r + reach});
-      }
-      // Behind: the neighbours [l - reach, r + reach) of row - dir, less the parent run
-      // (filled) and the pixels just outside it (not inside, since runs are maximal).
-      const int back = s.row - s.dir;
-      if (l - reach < s.parent_begin - 1) {
-        push({back, -s.dir, l, r, l - reach, s.parent_begin - 1});
-      }
-      if (r + reach > s.parent_end + 1) {
-        push({back, -s.dir, l, r, s.parent_end + 1, r + reach});
-      }
-      x = r + 1;  // pixel r is not inside
+    const int next = s.row + s.dir;
+    if (next >= bounds.ybegin && next < bounds.yend) {
+      explore(next, s.begin - reach, s.end + reach, s.dir, s.begin, s.end);
+    }
+    // Behind: the neighbours [begin - reach, end + reach) of row - dir, less the parent run
+    // (filled) and the pixels just outside it (not inside, since runs are maximal).
+    const int back = s.row - s.dir;
+    if (s.begin - reach < s.parent_begin - 1) {
+      explore(back, s.begin - reach, s.parent_begin - 1, -s.dir, s.begin, s.end);
+    }
+    if (s.end + reach > s.parent_end + 1) {
+      explore(back, s.parent_end + 1, s.end + reach, -s.dir, s.begin, s.end);
     }
   }
 }

@@ -103,7 +103,7 @@ void expect_matches_oracle(const Image& input, Point2i seed, Kind kind, Rgba8 bo
   ASSERT_TRUE(status.ok()) << what << ": " << status.message();
   ASSERT_EQ(stats.pixels, expected.pixels) << what;
   ASSERT_EQ(stats.spans, expected.spans) << what;
-  ASSERT_LE(stats.peak_pending, 3 * stats.spans + 2) << what;
+  ASSERT_LE(stats.peak_pending, stats.spans) << what;
   ASSERT_TRUE(image == expected.image) << what;
 
   Image quiet = input;

@@ -16,7 +16,7 @@
 // tracks what it has visited and neither loops nor blends twice.
 //
 // The fill works by horizontal spans (scanline seed fill): no recursion, and the work list
-// holds spans, never pixels. Its length is bounded by 3 entries per filled span (plus 2),
+// holds spans, never pixels. Its length is bounded by the number of spans of the region,
 // and the visited mask, when one is needed, by one bit per pixel of the limit rectangle.
 // Memory exhaustion is reported as an error.
 #pragma once
