@@ -107,7 +107,9 @@ Point2d crossing_point(const Edge& e, const Edge& f) {
   const Edge& o = e_shorter ? f : e;
   const Vec2d od = o.b - o.a;
   const double da = cross(od, s.a - o.a), db = cross(od, s.b - o.a);
-  const double t = std::clamp(da / (da - db), 0.0, 1.0);
+  const double ratio = da / (da - db);
+  // 0 / 0 when both distances underflow: any point of the short edge is then as good.
+  const double t = std::isfinite(ratio) ? std::clamp(ratio, 0.0, 1.0) : 0.5;
   Point2d p = s.a + t * (s.b - s.a);
   p.x = std::clamp(p.x, std::max(e.xmin, f.xmin), std::min(e.xmax, f.xmax));
   p.y = std::clamp(p.y, std::max(e.ymin, f.ymin), std::min(e.ymax, f.ymax));
@@ -210,6 +212,11 @@ Status WeilerAthertonClipper::Scratch::load(const MultiPolygon& polygons, std::u
       for (std::size_t k = 0; k < n; ++k) {
         if (!std::isfinite(ring[k].x) || !std::isfinite(ring[k].y)) {
           return make_error(where + ": vertex " + std::to_string(k) + " is not finite");
+        }
+        if (std::fabs(ring[k].x) > kMaxClipCoordinate ||
+            std::fabs(ring[k].y) > kMaxClipCoordinate) {
+          return make_error(where + ": vertex " + std::to_string(k) +
+                            " lies farther than 1e150 from the origin");
         }
       }
       if (edges.size() + n > kMaxClipVertices) {

@@ -6,3 +6,9 @@ add_executable(rastrum_fuzz_scene fuzz_scene.cpp)
 target_link_libraries(rastrum_fuzz_scene PRIVATE rastrum::scene)
 target_link_options(rastrum_fuzz_scene PRIVATE -fsanitize=fuzzer)
 rastrum_warnings(rastrum_fuzz_scene)
+
+#   ./build-fuzz/bin/rastrum_fuzz_clip -max_total_time=60 CORPUS_COPY tests/fuzz/corpus-clip
+add_executable(rastrum_fuzz_clip fuzz_clip.cpp)
+target_link_libraries(rastrum_fuzz_clip PRIVATE rastrum::geometry)
+target_link_options(rastrum_fuzz_clip PRIVATE -fsanitize=fuzzer)
+rastrum_warnings(rastrum_fuzz_clip)

@@ -15,6 +15,9 @@ namespace rastrum::geometry {
 
 // Most vertices (subject and window together) that one clip accepts.
 inline constexpr std::size_t kMaxClipVertices = std::size_t(1) << 24;
+// Largest coordinate magnitude accepted, so that products of coordinate differences (the
+// crossing points' arithmetic) cannot overflow.
+inline constexpr double kMaxClipCoordinate = 1e150;
 
 class WeilerAthertonClipper {
  public:
