@@ -9,3 +9,4 @@ rastrum_test(wkt_sh_tests SOURCES wkt_test.cpp sutherland_hodgman_test.cpp
 # Weiler-Atherton against GEOS as the oracle.
 rastrum_test(weiler_atherton_tests SOURCES weiler_atherton_test.cpp
   LIBS rastrum::geometry gmpxx gmp PkgConfig::GEOS)
+rastrum_test(clip_line_tests SOURCES clip_line_test.cpp LIBS rastrum::geometry gmpxx gmp)

@@ -6,11 +6,16 @@
 // at each step, and at an exact tie the smaller minor coordinate, so the pixel set is a
 // function of the segment alone and the same in either direction. `dda` is the notes'
 // floating-point algorithm (y += m, then round); it differs from `midpoint` by at most one
-// pixel in the minor coordinate at a step.
+// pixel in the minor coordinate at a step. On lines longer than kDdaRestartSteps the sum
+// restarts from the closed form y0 + k m every kDdaRestartSteps steps, which bounds the
+// accumulated rounding (below 1/16 pixel for any end points in range) and makes each
+// pixel a function of its step alone.
 //
-// A line is clipped to the clip rectangle before it is walked, exactly (128-bit integer
-// arithmetic on the midpoint decision variable), so its cost is proportional to its visible
-// pixels and the visible pixels are exactly those of the unclipped line.
+// A line is clipped to the clip rectangle before it is walked, in step space: the first and
+// last visible steps are found exactly (128-bit integer arithmetic on the midpoint decision
+// variable; an exact fast-forward of the DDA's floating-point sum), so its cost is
+// proportional to its visible pixels, and the visible pixels are exactly those of the
+// unclipped line inside the rectangle, for either clipper.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +30,15 @@ namespace rastrum::raster {
 
 enum class LineAlgorithm { midpoint, dda };
 
+// How the visible step range of a clipped line is found (both give the same pixels).
+// cohen_sutherland: outcodes of the two end pixels, trivial accept and reject, else the
+// outside end moves to the boundary its outcode names, until a trivial case.
+// liang_barsky: the entering and leaving step of each boundary; the largest entering and
+// the smallest leaving step bound the visible range.
+enum class LineClipper { cohen_sutherland, liang_barsky };
+
+inline constexpr std::int64_t kDdaRestartSteps = std::int64_t(1) << 16;
+
 // End points may lie anywhere in [-2^31, 2^31] on each axis.
 inline constexpr std::int64_t kMaxLineCoordinate = std::int64_t(1) << 31;
 
@@ -35,6 +49,7 @@ struct LineOptions {
   // zero-length line is drawn only when both are set.
   bool draw_from = true;
   bool draw_to = true;
+  LineClipper clipper = LineClipper::cohen_sutherland;
 };
 
 // Fails when an end point is outside [-2^31, 2^31].
@@ -49,9 +64,23 @@ Result<std::vector<Point2i>> line_pixels(Point2i from, Point2i to, PixelRect cli
 Status draw_line(Image& image, Point2i from, Point2i to, Rgba8 color,
                  const LineOptions& options = {});
 
+// The same, clipped to `clip` as well as to the image: exactly the pixels of the unclipped
+// line inside both.
+Status draw_line(Image& image, Point2i from, Point2i to, Rgba8 color, const LineOptions& options,
+                 PixelRect clip);
+
 // Consecutive lines through the points; each shared vertex is drawn once. `closed` adds the
 // line from the last point back to the first.
 Status draw_polyline(Image& image, const std::vector<Point2i>& points, bool closed, Rgba8 color,
                      LineAlgorithm algorithm = LineAlgorithm::midpoint);
+// The same with a clipper choice and a clip rectangle (options.draw_from and draw_to are
+// set per segment).
+Status draw_polyline(Image& image, const std::vector<Point2i>& points, bool closed, Rgba8 color,
+                     const LineOptions& options, PixelRect clip);
+
+// The pixels (i, j) of a real window: xmin <= i <= xmax and ymin <= j <= ymax, an empty
+// rectangle when there are none. Infinite and huge bounds saturate far outside the range
+// of line end points; NaN is an error.
+Result<PixelRect> window_pixels(double xmin, double ymin, double xmax, double ymax);
 
 }  // namespace rastrum::raster
