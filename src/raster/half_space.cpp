@@ -1,14 +1,487 @@
-// Placeholder until the half-space rasterizer lands: falls back to the scanline path.
+// The half-space rasterizer: polygons filled the way a GPU fills triangles, by evaluating
+// edge functions over the bounding box in tiles, with no state carried from one pixel or
+// scanline to the next (the course notes: incremental updates do not suit massively
+// parallel hardware).
+//
+// Every edge (piece) is a half-plane test. For the lower end (xl, yl) and the upper end
+// (xh, yh) of its supporting segment,
+//   E(i, j) = (i - xl)(yh - yl) - (j - yl)(xh - xl)
+// is >= 0 exactly when the edge crosses scanline j at or left of pixel i, so the polygon's
+// winding number at pixel (i, j), the "stencil", is the sum of the edges' directions over
+// the edges whose rows hold j and whose E(i, j) >= 0. The fill rule then "covers" the
+// pixels whose count is odd (even-odd) or non-zero (nonzero). This is the rule of
+// polygon.hpp written per pixel, so both algorithms fill the same pixels.
+//
+// Work is done one band of kBandRows rows at a time, in tiles kTileWidth wide. An edge
+// trivially rejects the tiles left of its crossings in the band (no pixel has E >= 0),
+// trivially accepts the tiles right of them (every pixel has E >= 0: one step of the
+// winding count at the tile's first column) and leaves the few tiles in between partial:
+// there E is evaluated per pixel. The classification is exact because it comes from the
+// crossing's ceiling at the band's two extreme rows (E is affine, so its extremes over a
+// tile lie at corners). An edge so flat that its crossings sweep more than kMaxEdgeTiles
+// tiles in one band is classified row by row instead, which bounds the per-pixel work by
+// the edge's rows times two tiles whatever the slope.
+//
+// Exactness: E is evaluated in doubles; its rounding error is at most
+// (3 + 16u) u (|t1| + |t2|), u = 2^-53, t1 and t2 the two rounded products (Shewchuk's
+// orient2d bound, which covers the rounding of the four differences too), plus a tiny
+// absolute term for underflow. Over a tile, |t1| and |t2| are largest at the tile's
+// corners because rounding is monotone, so one threshold per edge and tile serves every
+// pixel; a pixel whose value is within it is decided by the exact predicate. Edges with
+// coordinates beyond 2^480 (where the products could overflow) and the exact_only
+// reference path locate each crossing by binary search with the exact predicate.
+//
+// ScanStats: crossings counts edge-function evaluations (one per pixel of a partial tile,
+// one per crossing located on a row); exact_calls and rational_calls count the exact
+// predicate's calls as the scanline path does.
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
 #include "raster/half_space_p.hpp"
+#include "rastrum/core/predicates.hpp"
 
 namespace rastrum::raster::detail {
+namespace {
+
+constexpr int kTileWidth = 8;  // columns per tile
+constexpr int kBandRows = 8;   // rows per band: the tiles' height
+// Partial tiles an edge may leave in a band before it is classified row by row.
+constexpr std::int64_t kMaxEdgeTiles = 2;
+// Tiles held in the band buffers at once; wider bands are processed in windows of this
+// many tiles (skipping the stretches where nothing changes), so memory stays bounded
+// whatever the clip rectangle.
+constexpr std::int64_t kWindowTiles = 512;
+
+// Error bound of the rounded edge function relative to |t1| + |t2| (see above), and the
+// absolute slack that covers products in the subnormal range.
+constexpr double kErrorBound = (3.0 + 16.0 * 0x1p-53) * 0x1p-53;
+constexpr double kAbsoluteSlack = 0x1p-1000;
+// Coordinates up to this magnitude keep every product of the edge function finite.
+constexpr double kFastRange = 0x1p480;
+
+struct Edge {
+  double xl, yl, xh, yh;  // the supporting segment's lower and upper end
+  double dx, dy;          // rounded xh - xl and yh - yl (dy > 0)
+  double inverse_slope;   // dx / dy, for first guesses of a crossing only
+  int dir;                // +1 for an upward piece, -1 for a downward one
+  int j_first, j_last;    // the piece's rows inside the clip, inclusive
+  bool fast;              // the rounded edge function and its bound are valid
+};
+
+enum class OpKind : std::uint8_t {
+  step,       // rows r0..r1: the winding count changes by dir from the tile's first column
+  fill,       // row r0: it changes by dir from `column`, inside the tile
+  edge_tile,  // rows r0..r1: the edge is evaluated at every pixel of the tile
+};
+
+// One piece of work for the current band, in global tile coordinates (tile t holds the
+// columns x_begin + t * kTileWidth onwards).
+struct Op {
+  std::int64_t tile;
+  std::int64_t column;  // fill only
+  std::uint32_t edge;   // edge_tile only
+  std::int16_t r0, r1;  // rows relative to the band's first row
+  std::int8_t dir;
+  OpKind kind;
+};
+
+class HalfSpaceScanner {
+ public:
+  HalfSpaceScanner(PixelRect clip, const PolygonOptions& options, ScanStats* stats)
+      : x_begin_(clip.xmin),
+        x_end_(clip.xmax + 1),
+        y_begin_(int(clip.ymin)),
+        y_end_(int(clip.ymax) + 1),
+        tile_count_((x_end_ - x_begin_ + kTileWidth - 1) / kTileWidth),
+        options_(options),
+        stats_(stats) {}
+
+  void add_piece(const EdgePiece& piece) {
+    if (piece.from.y == piece.to.y) return;  // horizontal edges take no part
+    Edge e{};
+    e.dir = piece.from.y < piece.to.y ? 1 : -1;
+    Point2d a = piece.line_from, b = piece.line_to;
+    if (b.y < a.y) std::swap(a, b);
+    e.xl = a.x, e.yl = a.y, e.xh = b.x, e.yh = b.y;
+    e.dx = e.xh - e.xl;
+    e.dy = e.yh - e.yl;
+    e.inverse_slope = e.dx / e.dy;
+    e.fast = std::max({std::fabs(e.xl), std::fabs(e.xh), std::fabs(e.yl), std::fabs(e.yh)}) <=
+             kFastRange;
+    // Rows j with ylo <= j < yhi of the piece, inside the clip.
+    const double ylo = std::min(piece.from.y, piece.to.y);
+    const double yhi = std::max(piece.from.y, piece.to.y);
+    if (ylo >= double(y_end_) || yhi <= double(y_begin_)) return;
+    e.j_first = ylo <= double(y_begin_) ? y_begin_ : int(std::ceil(ylo));
+    e.j_last = (yhi > double(y_end_) ? y_end_ : int(std::ceil(yhi))) - 1;
+    if (e.j_first > e.j_last) return;
+    edges_.push_back(e);
+  }
+
+  void run(const std::function<void(Span)>& emit) {
+    if (edges_.empty()) return;
+    std::sort(edges_.begin(), edges_.end(),
+              [](const Edge& a, const Edge& b) { return a.j_first < b.j_first; });
+    std::size_t next_edge = 0;
+    int band_first = edges_.front().j_first;
+    while (true) {
+      // Drop the edges that ended below this band; jump over bands without edges.
+      std::erase_if(active_, [&](std::uint32_t k) { return edges_[k].j_last < band_first; });
+      if (active_.empty()) {
+        if (next_edge == edges_.size()) break;
+        band_first = std::max(band_first, edges_[next_edge].j_first);
+      }
+      const int band_last = int(std::min<std::int64_t>(std::int64_t(band_first) + kBandRows - 1,
+                                                       std::int64_t(y_end_) - 1));
+      while (next_edge < edges_.size() && edges_[next_edge].j_first <= band_last) {
+        active_.push_back(std::uint32_t(next_edge++));
+      }
+      scan_band(band_first, band_last);
+      for (int r = 0; r <= band_last - band_first; ++r) {
+        for (const Span& s : row_spans_[std::size_t(r)])
+          emit(s);
+        row_spans_[std::size_t(r)].clear();
+      }
+      if (band_last >= y_end_ - 1) break;
+      band_first = band_last + 1;
+    }
+  }
+
+ private:
+  // --- Decisions on one pixel --------------------------------------------------------
+
+  // Exact: is E(i, j) >= 0, i.e. does the edge cross row j at or left of column i?
+  bool exact_at_or_left(const Edge& e, std::int64_t i, int j) const {
+    bool rational = false;
+    const int s = sign_of_product_difference(double(i), e.xl, e.yh, e.yl, double(j), e.yl, e.xh,
+                                             e.xl, &rational);
+    if (stats_) {
+      ++stats_->exact_calls;
+      stats_->rational_calls += rational;
+    }
+    return s >= 0;
+  }
+
+  // The same decision, from the rounded edge function when its error bound settles it.
+  bool at_or_left(const Edge& e, std::int64_t i, int j) const {
+    if (e.fast) {
+      const double t1 = (double(i) - e.xl) * e.dy, t2 = (double(j) - e.yl) * e.dx;
+      const double det = t1 - t2;
+      if (std::fabs(det) > kErrorBound * (std::fabs(t1) + std::fabs(t2)) + kAbsoluteSlack) {
+        return det > 0;
+      }
+    }
+    return exact_at_or_left(e, i, j);
+  }
+
+  // --- Crossings -------------------------------------------------------------------------
+
+  // The smallest i in [lo, hi) with E(i, j) >= 0, or hi when there is none, by binary
+  // search (E grows with i). `filtered` allows the rounded edge function.
+  std::int64_t search_crossing(const Edge& e, int j, std::int64_t lo, std::int64_t hi,
+                               bool filtered) const {
+    while (lo < hi) {
+      const std::int64_t mid = lo + (hi - lo) / 2;
+      if (filtered ? at_or_left(e, mid, j) : exact_at_or_left(e, mid, j)) {
+        hi = mid;
+      } else {
+        lo = mid + 1;
+      }
+    }
+    return lo;
+  }
+
+  // The first column of row j at or right of the crossing, clamped to [x_begin, x_end]:
+  // a guess from the rounded crossing, confirmed (or corrected by a galloping search)
+  // with exact decisions.
+  std::int64_t locate_crossing(const Edge& e, int j) const {
+    if (stats_) ++stats_->crossings;
+    if (options_.exact_only || !e.fast) return search_crossing(e, j, x_begin_, x_end_, false);
+    const double x = e.xl + (double(j) - e.yl) * e.inverse_slope;
+    if (std::isnan(x)) return search_crossing(e, j, x_begin_, x_end_, true);
+    std::int64_t guess = x_end_;
+    if (x <= double(x_begin_)) {
+      guess = x_begin_;
+    } else if (x < double(x_end_)) {
+      guess = std::int64_t(std::ceil(x));
+    }
+    if (guess < x_end_ && !at_or_left(e, guess, j)) {
+      // The crossing is right of the guess: gallop up to a column at or right of it.
+      std::int64_t below = guess, step = 1;
+      while (true) {
+        const std::int64_t probe = below + step;
+        if (probe >= x_end_) return search_crossing(e, j, below + 1, x_end_, true);
+        if (at_or_left(e, probe, j)) return search_crossing(e, j, below + 1, probe, true);
+        below = probe;
+        step *= 2;
+      }
+    }
+    if (guess > x_begin_ && at_or_left(e, guess - 1, j)) {
+      // The crossing is left of the guess: gallop down.
+      std::int64_t above = guess - 1, step = 1;
+      while (true) {
+        const std::int64_t probe = above - step;
+        if (probe < x_begin_) return search_crossing(e, j, x_begin_, above, true);
+        if (!at_or_left(e, probe, j)) return search_crossing(e, j, probe + 1, above, true);
+        above = probe;
+        step *= 2;
+      }
+    }
+    return guess;
+  }
+
+  // --- One band --------------------------------------------------------------------------
+
+  // Ops for a crossing of row r (band-relative) located exactly at `column`.
+  void add_crossing(int r, std::int64_t column, int dir) {
+    if (column >= x_end_) return;  // right of the clip: no pixel of the row counts it
+    const std::int64_t offset = column - x_begin_;
+    const std::int64_t tile = offset / kTileWidth;
+    const auto r16 = std::int16_t(r);
+    const auto d8 = std::int8_t(dir);
+    if (offset % kTileWidth == 0) {
+      ops_.push_back({tile, 0, 0, r16, r16, d8, OpKind::step});
+      return;
+    }
+    ops_.push_back({tile, column, 0, r16, r16, d8, OpKind::fill});
+    if (tile + 1 < tile_count_) ops_.push_back({tile + 1, 0, 0, r16, r16, d8, OpKind::step});
+  }
+
+  void classify(std::uint32_t edge_index, int band_first, int band_last) {
+    const Edge& e = edges_[edge_index];
+    const int ja = std::max(e.j_first, band_first), jb = std::min(e.j_last, band_last);
+    if (options_.exact_only || !e.fast) {
+      for (int j = ja; j <= jb; ++j)
+        add_crossing(j - band_first, locate_crossing(e, j), e.dir);
+      return;
+    }
+    // The crossing's ceiling is smallest on one extreme row and largest on the other.
+    const int j_min = e.dx > 0 ? ja : jb, j_max = e.dx > 0 ? jb : ja;
+    const std::int64_t c_min = locate_crossing(e, j_min);
+    const std::int64_t c_max = ja == jb ? c_min : locate_crossing(e, j_max);
+    // Tiles left of `first_partial` reject every pixel of these rows, tiles from
+    // `first_accepted` on accept every pixel.
+    const std::int64_t first_partial = (c_min - x_begin_) / kTileWidth;
+    const std::int64_t first_accepted = (c_max - x_begin_ + kTileWidth - 1) / kTileWidth;
+    if (first_accepted - first_partial <= kMaxEdgeTiles) {
+      const auto r0 = std::int16_t(ja - band_first), r1 = std::int16_t(jb - band_first);
+      const auto d8 = std::int8_t(e.dir);
+      for (std::int64_t t = first_partial; t < first_accepted; ++t)
+        ops_.push_back({t, 0, edge_index, r0, r1, d8, OpKind::edge_tile});
+      if (first_accepted < tile_count_)
+        ops_.push_back({first_accepted, 0, 0, r0, r1, d8, OpKind::step});
+      return;
+    }
+    for (int j = ja; j <= jb; ++j) {
+      const std::int64_t c = j == j_min ? c_min : j == j_max ? c_max : locate_crossing(e, j);
+      add_crossing(j - band_first, c, e.dir);
+    }
+  }
+
+  void scan_band(int band_first, int band_last) {
+    current_band_first_ = band_first;
+    ops_.clear();
+    for (std::uint32_t k : active_)
+      classify(k, band_first, band_last);
+    if (ops_.empty()) return;  // every crossing is right of the clip
+    const int rows = band_last - band_first + 1;
+    std::int64_t lowest = ops_.front().tile, highest = lowest;
+    for (const Op& op : ops_) {
+      lowest = std::min(lowest, op.tile);
+      highest = std::max(highest, op.tile);
+    }
+    const bool windowed = highest - lowest >= kWindowTiles;
+    if (windowed) {
+      std::sort(ops_.begin(), ops_.end(), [](const Op& a, const Op& b) { return a.tile < b.tile; });
+    }
+    carry_.assign(std::size_t(rows), 0);
+    std::size_t first = 0;
+    while (first < ops_.size()) {
+      // A window: the ops within kWindowTiles tiles of the first one not yet applied.
+      const std::int64_t window_begin = windowed ? ops_[first].tile : lowest;
+      std::size_t last = ops_.size();
+      std::int64_t window_end = highest + 1;
+      if (windowed) {
+        last = first;
+        while (last < ops_.size() && ops_[last].tile < window_begin + kWindowTiles)
+          ++last;
+        window_end = ops_[last - 1].tile + 1;
+      }
+      reserve_window(window_end - window_begin);
+      for (std::size_t k = first; k < last; ++k)
+        apply(ops_[k], window_begin, band_first);
+      if (options_.rule == FillRule::nonzero) {
+        cover<true>(rows, window_begin, window_end);
+      } else {
+        cover<false>(rows, window_begin, window_end);
+      }
+      // Up to the next window (or the clip's right edge) the count stays as it is.
+      const std::int64_t gap_end = last < ops_.size() ? ops_[last].tile : tile_count_;
+      for (int r = 0; r < rows; ++r) {
+        if (inside(carry_[std::size_t(r)])) add_span(r, window_end, gap_end);
+      }
+      first = last;
+    }
+  }
+
+  void reserve_window(std::int64_t tiles) {
+    const auto need = std::size_t(tiles);
+    if (need <= window_tiles_) return;
+    window_tiles_ = need;
+    // Buffers are kept zero between uses: cover() clears what apply() wrote.
+    delta_.assign(std::size_t(kBandRows) * need, 0);
+    partial_.assign(std::size_t(kBandRows) * need, 0);
+    pixels_.assign(std::size_t(kBandRows) * need * kTileWidth, 0);
+  }
+
+  void apply(const Op& op, std::int64_t window_begin, int band_first) {
+    const auto t = std::size_t(op.tile - window_begin);
+    switch (op.kind) {
+      case OpKind::step:
+        for (int r = op.r0; r <= op.r1; ++r)
+          delta_[std::size_t(r) * window_tiles_ + t] += op.dir;
+        return;
+      case OpKind::fill: {
+        const std::size_t r = std::size_t(op.r0);
+        std::int32_t* px = &pixels_[(r * window_tiles_ + t) * kTileWidth];
+        const auto from = int((op.column - x_begin_) % kTileWidth);
+        for (int k = from; k < kTileWidth; ++k)
+          px[k] += op.dir;
+        partial_[r * window_tiles_ + t] = 1;
+        return;
+      }
+      case OpKind::edge_tile:
+        evaluate_tile(edges_[op.edge], op, t, band_first);
+        return;
+    }
+  }
+
+  // The edge function at every pixel of the tile, rows r0..r1: the stencil update.
+  void evaluate_tile(const Edge& e, const Op& op, std::size_t t, int band_first) {
+    const std::int64_t i0 = x_begin_ + op.tile * kTileWidth;
+    // t1 depends on the column only, t2 on the row only.
+    std::array<double, kTileWidth> t1;
+    for (int k = 0; k < kTileWidth; ++k)
+      t1[std::size_t(k)] = (double(i0 + k) - e.xl) * e.dy;
+    const int j0 = band_first + op.r0, j1 = band_first + op.r1;
+    const double t2_first = (double(j0) - e.yl) * e.dx, t2_last = (double(j1) - e.yl) * e.dx;
+    const double m1 = std::max(std::fabs(t1.front()), std::fabs(t1.back()));
+    const double m2 = std::max(std::fabs(t2_first), std::fabs(t2_last));
+    const double threshold = kErrorBound * (m1 + m2) * (1 + 0x1p-40) + kAbsoluteSlack;
+    const std::int32_t dir = op.dir;
+    for (int r = op.r0; r <= op.r1; ++r) {
+      const int j = band_first + r;
+      const double t2 = (double(j) - e.yl) * e.dx;
+      std::int32_t* px = &pixels_[(std::size_t(r) * window_tiles_ + t) * kTileWidth];
+      bool unsure = false;
+      for (int k = 0; k < kTileWidth; ++k) {
+        const double det = t1[std::size_t(k)] - t2;
+        px[k] += det >= 0 ? dir : 0;
+        unsure |= std::fabs(det) <= threshold;
+      }
+      if (unsure) [[unlikely]] {
+        for (int k = 0; k < kTileWidth; ++k) {
+          const double det = t1[std::size_t(k)] - t2;
+          if (std::fabs(det) > threshold) continue;
+          const int fast = det >= 0, exact = exact_at_or_left(e, i0 + k, j);
+          px[k] += (exact - fast) * dir;
+        }
+      }
+      partial_[std::size_t(r) * window_tiles_ + t] = 1;
+    }
+    if (stats_) stats_->crossings += std::uint64_t(kTileWidth) * std::uint64_t(op.r1 - op.r0 + 1);
+  }
+
+  bool inside(std::int32_t winding) const {
+    return options_.rule == FillRule::nonzero ? winding != 0 : (winding & 1) != 0;
+  }
+
+  // The fill rule over the window, row by row: the running count of steps plus, in
+  // partial tiles, each pixel's own count. Clears the buffers behind it.
+  template <bool kNonzero>
+  void cover(int rows, std::int64_t window_begin, std::int64_t window_end) {
+    const auto tiles = std::size_t(window_end - window_begin);
+    for (int r = 0; r < rows; ++r) {
+      const std::size_t row = std::size_t(r) * window_tiles_;
+      std::int32_t running = carry_[std::size_t(r)];
+      for (std::size_t t = 0; t < tiles; ++t) {
+        running += delta_[row + t];
+        delta_[row + t] = 0;
+        const std::int64_t tile = window_begin + std::int64_t(t);
+        if (!partial_[row + t]) {
+          if (kNonzero ? running != 0 : (running & 1) != 0) add_span(r, tile, tile + 1);
+          continue;
+        }
+        partial_[row + t] = 0;
+        std::int32_t* px = &pixels_[(row + t) * kTileWidth];
+        unsigned mask = 0;
+        for (int k = 0; k < kTileWidth; ++k) {
+          const std::int32_t w = running + px[k];
+          mask |= unsigned(kNonzero ? w != 0 : (w & 1) != 0) << k;
+          px[k] = 0;
+        }
+        const std::int64_t x0 = x_begin_ + tile * kTileWidth;
+        while (mask != 0) {
+          const int start = std::countr_zero(mask);
+          const int length = std::countr_one(mask >> start);
+          add_pixels(r, x0 + start, x0 + start + length);
+          mask &= ~(((1u << length) - 1) << start);
+        }
+      }
+      carry_[std::size_t(r)] = running;
+    }
+  }
+
+  void add_span(int r, std::int64_t tile_begin, std::int64_t tile_end) {
+    add_pixels(r, x_begin_ + tile_begin * kTileWidth, x_begin_ + tile_end * kTileWidth);
+  }
+
+  // Appends columns [x0, x1) to row r's spans, joining a span that it touches.
+  void add_pixels(int r, std::int64_t x0, std::int64_t x1) {
+    x1 = std::min(x1, x_end_);
+    if (x0 >= x1) return;
+    std::vector<Span>& spans = row_spans_[std::size_t(r)];
+    if (!spans.empty() && spans.back().x1 == int(x0)) {
+      spans.back().x1 = int(x1);
+      return;
+    }
+    spans.push_back({band_first_row(r), int(x0), int(x1)});
+  }
+
+  int band_first_row(int r) const { return current_band_first_ + r; }
+
+  std::int64_t x_begin_, x_end_;
+  int y_begin_, y_end_;
+  std::int64_t tile_count_;
+  PolygonOptions options_;
+  ScanStats* stats_;
+  std::vector<Edge> edges_;
+  std::vector<std::uint32_t> active_;  // edges whose rows meet the current band
+  std::vector<Op> ops_;
+  std::vector<std::int32_t> carry_;  // per row: the count left of the current window
+  // Band buffers, kBandRows x window_tiles_ tiles: steps, partial flags, pixel counts.
+  std::size_t window_tiles_ = 0;
+  std::vector<std::int32_t> delta_;
+  std::vector<std::uint8_t> partial_;
+  std::vector<std::int32_t> pixels_;
+  std::array<std::vector<Span>, kBandRows> row_spans_;
+  int current_band_first_ = 0;
+};
+
+}  // namespace
 
 void scan_half_space(std::span<const EdgePiece> pieces, PixelRect clip,
                      const PolygonOptions& options, const std::function<void(Span)>& emit,
                      ScanStats* stats) {
-  PolygonOptions scanline = options;
-  scanline.algorithm = PolygonAlgorithm::scanline;
-  (void)scan_edges(pieces, clip, scanline, emit, stats);
+  HalfSpaceScanner scanner(clip, options, stats);
+  for (const EdgePiece& piece : pieces)
+    scanner.add_piece(piece);
+  scanner.run(emit);
 }
 
 }  // namespace rastrum::raster::detail
