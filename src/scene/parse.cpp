@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rastrum/geometry/transform2d.hpp"
 #include "rastrum/scene/scene.hpp"
 #include "scene/suggest_p.hpp"
 
@@ -372,20 +373,269 @@ Result<Shape> parse_polygon(const json& v, std::string_view path) {
     auto a = get_name(*algorithm, algorithm_path, "polygon algorithm", kPolygonAlgorithms,
                       kPolygonAlgorithmNames);
     if (!a) return a.error();
-    if (*a == PolygonAlgorithm::half_space)
-      return fail(algorithm_path,
-                  "the half-space rasterizer is not available in this version of rastrum "
-                  "(use \"scanline\")");
     polygon.algorithm = *a;
   }
   return Shape{std::move(polygon)};
 }
 
-// Shape types of the format that this version reads but cannot draw yet.
-const Keys kLaterShapeTypes = {"flood_fill", "boundary_fill", "clip", "group", "ifs"};
-const Keys kShapeTypes = {"line", "polyline", "polygon"};
+Result<raster::Connectivity> read_connectivity(const json& shape, std::string_view path) {
+  const json* v = find(shape, "connectivity");
+  if (!v) return raster::Connectivity::four;
+  const std::string p = join(path, "connectivity");
+  if (!v->is_number()) return expected(p, "4 or 8", *v);
+  const double d = v->get<double>();
+  if (d == 4) return raster::Connectivity::four;
+  if (d == 8) return raster::Connectivity::eight;
+  return expected(p, "4 or 8", *v);
+}
 
-Result<Shape> parse_shape(const json& v, std::string_view path) {
+Result<Point2i> read_seed(const json& v, std::string_view path) {
+  auto seed = require(v, path, "seed");
+  if (!seed) return seed.error();
+  return get_integer_point(**seed, join(path, "seed"));
+}
+
+Result<Shape> parse_flood_fill(const json& v, std::string_view path) {
+  if (auto s = check_keys(v, path, {"type", "seed", "color", "connectivity"}, "a flood fill"); !s)
+    return s.error();
+  FloodFillShape fill;
+  auto seed = read_seed(v, path);
+  if (!seed) return seed.error();
+  fill.seed = *seed;
+  if (auto s = read_color(v, path, fill.color); !s) return s.error();
+  auto connectivity = read_connectivity(v, path);
+  if (!connectivity) return connectivity.error();
+  fill.connectivity = *connectivity;
+  return Shape{std::move(fill)};
+}
+
+Result<Shape> parse_boundary_fill(const json& v, std::string_view path) {
+  if (auto s = check_keys(v, path, {"type", "seed", "boundary", "color", "connectivity"},
+                          "a boundary fill");
+      !s)
+    return s.error();
+  BoundaryFillShape fill;
+  auto seed = read_seed(v, path);
+  if (!seed) return seed.error();
+  fill.seed = *seed;
+  auto boundary = require(v, path, "boundary");
+  if (!boundary) return boundary.error();
+  auto c = get_color(**boundary, join(path, "boundary"));
+  if (!c) return c.error();
+  fill.boundary = *c;
+  if (auto s = read_color(v, path, fill.color); !s) return s.error();
+  auto connectivity = read_connectivity(v, path);
+  if (!connectivity) return connectivity.error();
+  fill.connectivity = *connectivity;
+  return Shape{std::move(fill)};
+}
+
+constexpr Name<raster::LineClipper> kLineClippers[] = {
+    {"cohen-sutherland", raster::LineClipper::cohen_sutherland},
+    {"liang-barsky", raster::LineClipper::liang_barsky}};
+const Keys kLineClipperNames = {"cohen-sutherland", "liang-barsky"};
+constexpr Name<PolygonClipAlgorithm> kPolygonClippers[] = {
+    {"sutherland-hodgman", PolygonClipAlgorithm::sutherland_hodgman},
+    {"weiler-atherton", PolygonClipAlgorithm::weiler_atherton}};
+const Keys kPolygonClipperNames = {"sutherland-hodgman", "weiler-atherton"};
+
+Result<std::vector<Shape>> parse_shape_list(const json& v, std::string_view path, int depth);
+
+Result<Shape> parse_clip(const json& v, std::string_view path, int depth) {
+  if (auto s = check_keys(
+          v, path, {"type", "window", "line_algorithm", "polygon_algorithm", "shapes"}, "a clip");
+      !s)
+    return s.error();
+  ClipShape clip;
+  auto window = require(v, path, "window");
+  if (!window) return window.error();
+  const std::string window_path = join(path, "window");
+  if (!(*window)->is_array() || (*window)->size() != 4)
+    return expected(window_path, "[xmin, ymin, xmax, ymax]", **window);
+  double w[4];
+  for (std::size_t k = 0; k < 4; ++k) {
+    auto d = get_finite((**window)[k], index(window_path, k));
+    if (!d) return d.error();
+    w[k] = *d;
+  }
+  if (w[0] > w[2] || w[1] > w[3])
+    return fail(window_path, "expected xmin <= xmax and ymin <= ymax, got " + describe(**window));
+  clip.xmin = w[0], clip.ymin = w[1], clip.xmax = w[2], clip.ymax = w[3];
+  if (const json* a = find(v, "line_algorithm")) {
+    auto r = get_name(*a, join(path, "line_algorithm"), "line clipping algorithm", kLineClippers,
+                      kLineClipperNames);
+    if (!r) return r.error();
+    clip.line_algorithm = *r;
+  }
+  if (const json* a = find(v, "polygon_algorithm")) {
+    auto r = get_name(*a, join(path, "polygon_algorithm"), "polygon clipping algorithm",
+                      kPolygonClippers, kPolygonClipperNames);
+    if (!r) return r.error();
+    clip.polygon_algorithm = *r;
+  }
+  auto shapes = require(v, path, "shapes");
+  if (!shapes) return shapes.error();
+  auto list = parse_shape_list(**shapes, join(path, "shapes"), depth + 1);
+  if (!list) return list.error();
+  clip.shapes = std::move(*list);
+  return Shape{std::move(clip)};
+}
+
+// {"about": [x, y]} inside an OP's object, default [0, 0].
+Result<Point2d> read_about(const json& op, std::string_view path) {
+  const json* about = find(op, "about");
+  if (!about) return Point2d{0, 0};
+  return get_point(*about, join(path, "about"));
+}
+
+Result<Vec2d> get_vector(const json& v, std::string_view path) {
+  auto p = get_point(v, path);
+  if (!p) return p.error();
+  return Vec2d{p->x, p->y};
+}
+
+// Reads `key` of `op` as a number.
+Result<double> read_number(const json& op, std::string_view path, std::string_view key) {
+  auto v = require(op, path, key);
+  if (!v) return v.error();
+  return get_finite(**v, join(path, key));
+}
+
+Result<Mat3> checked(Result<Mat3> m, std::string_view path) {
+  if (!m) return fail(path, m.error().message);
+  return m;
+}
+
+Result<std::vector<Point2d>> get_three_points(const json& v, std::string_view path) {
+  auto points = get_points<Point2d>(v, path, get_point);
+  if (!points) return points.error();
+  if (points->size() != 3) return expected(path, "three points [[x, y], [x, y], [x, y]]", v);
+  return points;
+}
+
+const Keys kTransformOps = {"translate", "rotate",  "scale",  "scale_along",
+                            "shear",     "reflect", "matrix", "map"};
+
+Result<Mat3> parse_transform_op(const json& v, std::string_view path) {
+  if (!v.is_object() || v.size() != 1)
+    return expected(path, "an object with one OP (" + list_names(kTransformOps) + ")", v);
+  const std::string& op = v.begin().key();
+  const json& arg = v.begin().value();
+  const std::string p = join(path, op);
+  if (op == "translate") {
+    auto d = get_vector(arg, p);
+    if (!d) return d.error();
+    return geometry::translation(*d);
+  }
+  if (op == "matrix") {
+    if (!arg.is_array() || arg.size() != 6) return expected(p, "[a, b, c, d, e, f]", arg);
+    double m[6];
+    for (std::size_t k = 0; k < 6; ++k) {
+      auto d = get_finite(arg[k], index(p, k));
+      if (!d) return d.error();
+      m[k] = *d;
+    }
+    return Mat3::affine(m[0], m[1], m[2], m[3], m[4], m[5]);
+  }
+  if (op == "reflect") {
+    if (!arg.is_object()) return expected(p, "{\"through\": [[x0, y0], [x1, y1]]}", arg);
+    if (auto s = check_keys(arg, p, {"through"}, "reflect"); !s) return s.error();
+    auto through = require(arg, p, "through");
+    if (!through) return through.error();
+    const std::string tp = join(p, "through");
+    auto points = get_points<Point2d>(**through, tp, get_point);
+    if (!points) return points.error();
+    if (points->size() != 2) return expected(tp, "two points [[x0, y0], [x1, y1]]", **through);
+    return checked(geometry::reflection((*points)[0], (*points)[1]), tp);
+  }
+  if (op == "map") {
+    if (!arg.is_object()) return expected(p, "{\"from\": [3 points], \"to\": [3 points]}", arg);
+    if (auto s = check_keys(arg, p, {"from", "to"}, "map"); !s) return s.error();
+    auto from = require(arg, p, "from");
+    if (!from) return from.error();
+    auto to = require(arg, p, "to");
+    if (!to) return to.error();
+    auto a = get_three_points(**from, join(p, "from"));
+    if (!a) return a.error();
+    auto b = get_three_points(**to, join(p, "to"));
+    if (!b) return b.error();
+    return checked(geometry::affine_from_points(std::span<const Point2d, 3>(a->data(), 3),
+                                                std::span<const Point2d, 3>(b->data(), 3)),
+                   join(p, "from"));
+  }
+  if (op == "rotate" || op == "scale" || op == "scale_along" || op == "shear") {
+    if (!arg.is_object()) return expected(p, "an object", arg);
+    static const Keys kRotateKeys = {"degrees", "about"};
+    static const Keys kScaleKeys = {"factor", "about"};
+    static const Keys kVectorKeys = {"vector", "factor", "about"};
+    const Keys& keys = op == "rotate" ? kRotateKeys : op == "scale" ? kScaleKeys : kVectorKeys;
+    if (auto s = check_keys(arg, p, keys, op); !s) return s.error();
+    auto about = read_about(arg, p);
+    if (!about) return about.error();
+    if (op == "rotate") {
+      auto degrees = read_number(arg, p, "degrees");
+      if (!degrees) return degrees.error();
+      return geometry::rotation(*degrees, *about);
+    }
+    if (op == "scale") {
+      auto factor = require(arg, p, "factor");
+      if (!factor) return factor.error();
+      const std::string fp = join(p, "factor");
+      if ((*factor)->is_array()) {
+        auto f = get_vector(**factor, fp);
+        if (!f) return expected(fp, "a number s or [sx, sy]", **factor);
+        return geometry::scaling(*f, *about);
+      }
+      auto f = get_finite(**factor, fp);
+      if (!f) return expected(fp, "a number s or [sx, sy]", **factor);
+      return geometry::scaling({*f, *f}, *about);
+    }
+    auto vector = require(arg, p, "vector");
+    if (!vector) return vector.error();
+    const std::string vp = join(p, "vector");
+    auto dir = get_vector(**vector, vp);
+    if (!dir) return dir.error();
+    auto factor = read_number(arg, p, "factor");
+    if (!factor) return factor.error();
+    if (op == "scale_along") return checked(geometry::scaling_along(*dir, *factor, *about), vp);
+    return checked(geometry::shear(*dir, *factor, *about), vp);
+  }
+  std::string message = "unknown transform " + quote(op);
+  if (auto hint = detail::closest_match(op, kTransformOps))
+    message += " (did you mean " + quote(*hint) + "?)";
+  else
+    message += " (expected " + list_names(kTransformOps) + ")";
+  return fail(path, message);
+}
+
+Result<Shape> parse_group(const json& v, std::string_view path, int depth) {
+  if (auto s = check_keys(v, path, {"type", "transform", "shapes"}, "a group"); !s)
+    return s.error();
+  GroupShape group;
+  if (const json* ops = find(v, "transform")) {
+    const std::string tp = join(path, "transform");
+    if (!ops->is_array()) return expected(tp, "an array of OPs", *ops);
+    for (std::size_t k = 0; k < ops->size(); ++k) {
+      auto m = parse_transform_op((*ops)[k], index(tp, k));
+      if (!m) return m.error();
+      group.transform = *m * group.transform;  // later OPs act after earlier ones
+    }
+  }
+  auto shapes = require(v, path, "shapes");
+  if (!shapes) return shapes.error();
+  auto list = parse_shape_list(**shapes, join(path, "shapes"), depth + 1);
+  if (!list) return list.error();
+  group.shapes = std::move(*list);
+  return Shape{std::move(group)};
+}
+
+// Shape types of the format that this version reads but cannot draw yet.
+const Keys kLaterShapeTypes = {"ifs"};
+const Keys kShapeTypes = {"line",          "polyline", "polygon", "flood_fill",
+                          "boundary_fill", "clip",     "group"};
+
+// `depth` counts the clips and groups around the shape; bounded, so this recursion is too.
+Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
   if (!v.is_object()) return expected(path, "a shape object with a \"type\"", v);
   auto type = require(v, path, "type");
   if (!type) return type.error();
@@ -395,6 +645,14 @@ Result<Shape> parse_shape(const json& v, std::string_view path) {
   if (name == "line") return parse_line(v, path);
   if (name == "polyline") return parse_polyline(v, path);
   if (name == "polygon") return parse_polygon(v, path);
+  if (name == "flood_fill") return parse_flood_fill(v, path);
+  if (name == "boundary_fill") return parse_boundary_fill(v, path);
+  if (name == "clip" || name == "group") {
+    if (depth >= kMaxNesting)
+      return fail(
+          path, "clips and groups nest more than " + std::to_string(kMaxNesting) + " levels deep");
+    return name == "clip" ? parse_clip(v, path, depth) : parse_group(v, path, depth);
+  }
   for (std::string_view later : kLaterShapeTypes)
     if (later == name)
       return fail(type_path, "this version of rastrum does not render " + quote(name) +
@@ -406,6 +664,18 @@ Result<Shape> parse_shape(const json& v, std::string_view path) {
   else
     message += " (expected " + list_names(kShapeTypes) + ")";
   return fail(type_path, message);
+}
+
+Result<std::vector<Shape>> parse_shape_list(const json& v, std::string_view path, int depth) {
+  if (!v.is_array()) return expected(path, "an array of shapes", v);
+  std::vector<Shape> shapes;
+  shapes.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    auto shape = parse_shape(v[i], index(path, i), depth);
+    if (!shape) return shape.error();
+    shapes.push_back(std::move(*shape));
+  }
+  return shapes;
 }
 
 Result<Canvas> parse_canvas(const json& v, std::string_view path) {
@@ -442,13 +712,9 @@ Result<Scene> parse_document(const json& root) {
   if (!canvas) return canvas.error();
   scene.canvas = *canvas;
   if (const json* shapes = find(root, "shapes")) {
-    if (!shapes->is_array()) return expected("shapes", "an array of shapes", *shapes);
-    scene.shapes.reserve(shapes->size());
-    for (std::size_t i = 0; i < shapes->size(); ++i) {
-      auto shape = parse_shape((*shapes)[i], index("shapes", i));
-      if (!shape) return shape.error();
-      scene.shapes.push_back(std::move(*shape));
-    }
+    auto list = parse_shape_list(*shapes, "shapes", 0);
+    if (!list) return list.error();
+    scene.shapes = std::move(*list);
   }
   return scene;
 }

@@ -14,6 +14,8 @@
 namespace rastrum::scene {
 namespace {
 
+using raster::Connectivity;
+
 constexpr Rgba8 kBackground{13, 16, 28, 255};
 constexpr Rgba8 kCard{22, 27, 45, 255};
 constexpr Rgba8 kCardEdge{44, 52, 84, 255};
@@ -309,6 +311,11 @@ void add_tiling(std::vector<Shape>& shapes, double x0, double y0, double size, b
         const Rgba8 color = translucent ? Rgba8{255, 255, 255, 128}
                                         : hsv(0.53 + 0.47 * jitter(t, 7, 2), 0.55, 0.95);
         add_polygon(shapes, {tri[0], tri[1], tri[2]}, color);
+        // The translucent tiling goes through the half-space rasterizer: any pixel it
+        // filled twice or missed would show, so the flat grey square shows that both
+        // algorithms fill exactly the same pixels.
+        if (translucent)
+          std::get<PolygonShape>(shapes.back()).algorithm = PolygonAlgorithm::half_space;
         ++t;
       }
     }
@@ -327,22 +334,246 @@ void panel_tiling(std::vector<Shape>& shapes, const PixelRect& area) {
   add_tiling(shapes, x0, double(area.ymin) + gap, size, true);
 }
 
+// --- (e) fills: 4- and 8-connectivity ---------------------------------------------------
+
+constexpr Rgba8 kFill4{114, 239, 221, 255};
+constexpr Rgba8 kFill8{255, 176, 59, 255};
+constexpr Rgba8 kCheckerA{58, 68, 110, 255};
+constexpr Rgba8 kCheckerB{31, 37, 61, 255};
+constexpr Rgba8 kBoundary{235, 238, 255, 255};
+
+// A checkerboard of squares whose same-coloured cells touch only at corners: a 4-connected
+// flood fill recolours one cell, an 8-connected one every cell of that colour.
+void add_checkerboard(std::vector<Shape>& shapes, int x0, int y0, int cells, int size,
+                      Connectivity connectivity, Rgba8 color) {
+  for (int r = 0; r < cells; ++r)
+    for (int c = 0; c < cells; ++c)
+      add_rect(shapes, x0 + c * size, y0 + r * size, x0 + (c + 1) * size, y0 + (r + 1) * size,
+               (r + c) % 2 == 0 ? kCheckerA : kCheckerB);
+  const std::int64_t mid = cells / 2 * size + size / 2;
+  shapes.emplace_back(FloodFillShape{{x0 + mid, y0 + mid}, color, connectivity});
+}
+
+// A diamond drawn with 1-pixel lines: its diagonal sides are chains of pixels that touch
+// only at corners, a 4-connected boundary. A 4-connected fill stays inside; an 8-connected
+// one slips through the diagonal gaps (the notes' caution), here stopped by a clip window.
+void add_diamond_fill(std::vector<Shape>& shapes, int cx, int cy, int radius, int box,
+                      Connectivity connectivity, Rgba8 color) {
+  ClipShape clip;
+  clip.xmin = cx - box, clip.ymin = cy - box, clip.xmax = cx + box, clip.ymax = cy + box;
+  add_polyline(clip.shapes,
+               {{cx, cy - radius}, {cx + radius, cy}, {cx, cy + radius}, {cx - radius, cy}}, true,
+               kBoundary);
+  clip.shapes.emplace_back(BoundaryFillShape{{cx, cy}, kBoundary, color, connectivity});
+  shapes.emplace_back(std::move(clip));
+}
+
+void panel_fills(std::vector<Shape>& shapes, const PixelRect& area) {
+  add_card(shapes, area);
+  const int w = int(area.xmax - area.xmin + 1), h = int(area.ymax - area.ymin + 1);
+  constexpr int kCells = 5, kSize = 22;
+  const int board = kCells * kSize;
+  const int gap = (w - 2 * board) / 3;
+  const int top = int(area.ymin) + h - 24 - board;
+  add_checkerboard(shapes, int(area.xmin) + gap, top, kCells, kSize, Connectivity::four, kFill4);
+  add_checkerboard(shapes, int(area.xmin) + 2 * gap + board, top, kCells, kSize,
+                   Connectivity::eight, kFill8);
+  const int cy = int(area.ymin) + 24 + board / 2;
+  add_diamond_fill(shapes, int(area.xmin) + gap + board / 2, cy, 46, board / 2, Connectivity::four,
+                   kFill4);
+  add_diamond_fill(shapes, int(area.xmin) + 2 * gap + board + board / 2, cy, 46, board / 2,
+                   Connectivity::eight, kFill8);
+}
+
+// --- (f) clipping: before (faint) and after (bright), the window outlined ----------------
+
+constexpr Rgba8 kFaint{235, 238, 255, 40};
+constexpr Rgba8 kWindow{255, 255, 255, 255};
+constexpr Rgba8 kClipped{76, 201, 240, 255};
+constexpr Rgba8 kClippedWa{196, 146, 255, 255};
+constexpr Rgba8 kClippedLine{255, 176, 59, 255};
+
+void add_window_outline(std::vector<Shape>& shapes, double x0, double y0, double x1, double y1) {
+  // The pixels just outside the window, so the outline does not hide clipped pixels.
+  add_polyline(shapes,
+               {{std::int64_t(std::ceil(x0)) - 1, std::int64_t(std::ceil(y0)) - 1},
+                {std::int64_t(std::ceil(x1)), std::int64_t(std::ceil(y0)) - 1},
+                {std::int64_t(std::ceil(x1)), std::int64_t(std::ceil(y1))},
+                {std::int64_t(std::ceil(x0)) - 1, std::int64_t(std::ceil(y1))}},
+               true, kWindow);
+}
+
+void add_clip_demo(std::vector<Shape>& shapes, double cx, double cy, double scale,
+                   PolygonClipAlgorithm polygon_algorithm, raster::LineClipper line_algorithm,
+                   Rgba8 color) {
+  // A comb: concave, so the window cuts it into several pieces.
+  std::vector<Point2d> comb;
+  const double teeth = 4;
+  comb.push_back({cx - scale, cy - scale});
+  comb.push_back({cx + scale, cy - scale});
+  for (int t = int(teeth); t > 0; --t) {
+    const double x = cx - scale + 2 * scale * t / teeth;
+    comb.push_back({x, cy + scale});
+    comb.push_back({x - scale / teeth, cy + scale});
+    comb.push_back({x - scale / teeth, cy - scale * 0.2});
+    comb.push_back({x - 2 * scale / teeth, cy - scale * 0.2});
+  }
+  comb.pop_back();
+  comb.pop_back();
+  comb.push_back({cx - scale, cy + scale});
+  std::vector<LineShape> lines;
+  for (int k = 0; k < 9; ++k) {
+    const double a = std::numbers::pi * (0.05 + 0.9 * k / 8.0);
+    lines.push_back({{std::llround(cx - 1.3 * scale * std::cos(a)), std::llround(cy - 1.3 * scale)},
+                     {std::llround(cx + 1.3 * scale * std::cos(a) * 0.4),
+                      std::llround(cy + 1.3 * scale * std::sin(a))},
+                     kClippedLine});
+  }
+  add_polygon(shapes, comb, kFaint);
+  for (LineShape l : lines) {
+    l.color = kFaint;
+    shapes.emplace_back(l);
+  }
+  ClipShape clip;
+  clip.xmin = cx - 0.55 * scale, clip.xmax = cx + 0.75 * scale + 0.5;
+  clip.ymin = cy - 0.6 * scale + 0.25, clip.ymax = cy + 0.7 * scale;
+  clip.polygon_algorithm = polygon_algorithm;
+  clip.line_algorithm = line_algorithm;
+  add_polygon(clip.shapes, comb, color);
+  for (const LineShape& l : lines)
+    clip.shapes.emplace_back(l);
+  add_window_outline(shapes, clip.xmin, clip.ymin, clip.xmax, clip.ymax);
+  shapes.emplace_back(std::move(clip));
+}
+
+void panel_clipping(std::vector<Shape>& shapes, const PixelRect& area) {
+  add_card(shapes, area);
+  const double w = double(area.xmax - area.xmin + 1), h = double(area.ymax - area.ymin + 1);
+  const double scale = std::min(w / 4.6, h / 5.2);
+  add_clip_demo(shapes, double(area.xmin) + w * 0.5, double(area.ymin) + h * 0.74, scale,
+                PolygonClipAlgorithm::sutherland_hodgman, raster::LineClipper::cohen_sutherland,
+                kClipped);
+  add_clip_demo(shapes, double(area.xmin) + w * 0.5, double(area.ymin) + h * 0.26, scale,
+                PolygonClipAlgorithm::weiler_atherton, raster::LineClipper::liang_barsky,
+                kClippedWa);
+}
+
+// --- (g) transformations of one shape ----------------------------------------------------
+
+// A flag: asymmetric, so reflections and rotations are plain to see.
+std::vector<Point2d> flag_shape(double x, double y, double s) {
+  return {{x, y},
+          {x + 0.22 * s, y},
+          {x + 0.22 * s, y + 0.55 * s},
+          {x + s, y + 0.78 * s},
+          {x + 0.22 * s, y + s},
+          {x, y + s}};
+}
+
+void add_transformed(std::vector<Shape>& shapes, const std::vector<Point2d>& shape, Mat3 m,
+                     Rgba8 color) {
+  add_polygon(shapes, shape, kFaint);
+  GroupShape group;
+  group.transform = m;
+  add_polygon(group.shapes, shape, color);
+  shapes.emplace_back(std::move(group));
+}
+
+void panel_transformations(std::vector<Shape>& shapes, const PixelRect& area) {
+  add_card(shapes, area);
+  const double w = double(area.xmax - area.xmin + 1), h = double(area.ymax - area.ymin + 1);
+  const double cell_w = w / 2, cell_h = h / 3, s = std::min(cell_w, cell_h) * 0.42;
+  auto cell = [&](int c, int r) {
+    return Point2d{double(area.xmin) + cell_w * (c + 0.5), double(area.ymin) + cell_h * (r + 0.5)};
+  };
+  auto at = [&](Point2d centre) { return flag_shape(centre.x - s / 2, centre.y - s / 2, s); };
+  const double kPi = std::numbers::pi;
+  // Rotations about the flag's foot by 0, 60, ..., 300 degrees.
+  {
+    const Point2d c = cell(0, 2);
+    const std::vector<Point2d> flag = flag_shape(c.x, c.y, s * 0.8);
+    for (int k = 0; k < 6; ++k) {
+      const double a = k * kPi / 3, ca = std::cos(a), sa = std::sin(a);
+      const Mat3 m =
+          Mat3::affine(ca, -sa, c.x - ca * c.x + sa * c.y, sa, ca, c.y - sa * c.x - ca * c.y);
+      GroupShape group;
+      group.transform = m;
+      add_polygon(group.shapes, flag, hsv(k / 6.0, 0.55, 1.0));
+      shapes.emplace_back(std::move(group));
+    }
+  }
+  // Uniform scaling about the flag's centre.
+  {
+    const Point2d c = cell(1, 2);
+    add_transformed(shapes, at(c), Mat3::affine(1.6, 0, -0.6 * c.x, 0, 1.6, -0.6 * c.y),
+                    hsv(0.1, 0.7, 1.0, 170));
+  }
+  // Shear along x about the centre line.
+  {
+    const Point2d c = cell(0, 1);
+    add_transformed(shapes, at(c), Mat3::affine(1, 0.8, -0.8 * c.y, 0, 1, 0),
+                    hsv(0.35, 0.6, 1.0, 200));
+  }
+  // Reflection in the vertical line through the centre.
+  {
+    const Point2d c = cell(1, 1);
+    add_transformed(shapes, at(c), Mat3::affine(-1, 0, 2 * c.x, 0, 1, 0), hsv(0.55, 0.6, 1.0, 200));
+    add_line(shapes, {std::llround(c.x), std::llround(c.y - s * 0.75)},
+             {std::llround(c.x), std::llround(c.y + s * 0.75)}, kCardEdge);
+  }
+  // Scaling by 1.8 along the diagonal (1, 1), about the centre.
+  {
+    const Point2d c = cell(0, 0);
+    const double k = 1.8 - 1;  // I + (k - 1) u u^T with u = (1, 1) / sqrt 2
+    const double a = 1 + k / 2, b = k / 2;
+    add_transformed(shapes, at(c),
+                    Mat3::affine(a, b, c.x - a * c.x - b * c.y, b, a, c.y - b * c.x - a * c.y),
+                    hsv(0.75, 0.5, 1.0, 200));
+  }
+  // A general affine map: rotate 30 degrees, then scale (1.3, 0.7), then translate.
+  {
+    const Point2d c = cell(1, 0);
+    const double a = kPi / 6, ca = std::cos(a), sa = std::sin(a);
+    const Mat3 m = Mat3::affine(1, 0, c.x, 0, 1, c.y) * Mat3::affine(1.3, 0, 0, 0, 0.7, 0) *
+                   Mat3::affine(ca, -sa, 0, sa, ca, 0) * Mat3::affine(1, 0, -c.x, 0, 1, -c.y);
+    add_transformed(shapes, at(c), m, hsv(0.92, 0.55, 1.0, 200));
+  }
+}
+
 constexpr int kMargin = 24;
+constexpr int kGap = 20;
 constexpr int kTopHeight = 360;
-constexpr int kBottomTop = kShowcaseHeight - kMargin - kTopHeight - kMargin - 1;
+constexpr int kRowHeight = 336;
+// Rows from the top of the poster: the line grids, then two rows of three panels.
+constexpr int kTopRowBottom = kShowcaseHeight - kMargin - kTopHeight;
+constexpr int kRow2Top = kTopRowBottom - kGap - 1;
+constexpr int kRow2Bottom = kRow2Top - kRowHeight + 1;
+constexpr int kRow3Top = kRow2Bottom - kGap - 1;
+constexpr int kRow3Bottom = kMargin;
+constexpr int kCol1 = kMargin, kCol2 = kMargin + 320 + kGap, kCol3 = kCol2 + 300 + kGap;
 
 const ShowcasePanel kPanels[] = {
     {"lines: DDA and midpoint on a magnified grid",
-     {kMargin, kShowcaseHeight - kMargin - kTopHeight, kShowcaseWidth - kMargin - 1,
-      kShowcaseHeight - kMargin - 1},
+     {kMargin, kTopRowBottom, kShowcaseWidth - kMargin - 1, kShowcaseHeight - kMargin - 1},
      panel_line_grids},
-    {"lines: a fan in every octant", {kMargin, kMargin, kMargin + 319, kBottomTop}, panel_line_fan},
+    {"lines: a fan in every octant", {kCol1, kRow2Bottom, kCol1 + 319, kRow2Top}, panel_line_fan},
     {"polygons: even-odd and nonzero",
-     {kMargin + 320 + 20, kMargin, kMargin + 320 + 20 + 299, kBottomTop},
+     {kCol2, kRow2Bottom, kCol2 + 299, kRow2Top},
      panel_fill_rules},
-    {"polygons: a tiling without gaps or overlaps",
-     {kMargin + 320 + 20 + 300 + 20, kMargin, kShowcaseWidth - kMargin - 1, kBottomTop},
+    {"polygons: a tiling without gaps or overlaps (scanline above, half-space below)",
+     {kCol3, kRow2Bottom, kShowcaseWidth - kMargin - 1, kRow2Top},
      panel_tiling},
+    {"fills: flood fill and boundary fill, 4- and 8-connected",
+     {kCol1, kRow3Bottom, kCol1 + 319, kRow3Top},
+     panel_fills},
+    {"clipping: Sutherland-Hodgman and Cohen-Sutherland above, Weiler-Atherton and "
+     "Liang-Barsky below",
+     {kCol2, kRow3Bottom, kCol2 + 299, kRow3Top},
+     panel_clipping},
+    {"transformations: rotation, scaling, shear, reflection, scaling along a vector, "
+     "composition",
+     {kCol3, kRow3Bottom, kShowcaseWidth - kMargin - 1, kRow3Top},
+     panel_transformations},
 };
 
 }  // namespace

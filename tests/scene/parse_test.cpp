@@ -302,14 +302,11 @@ TEST(SceneParse, ShapeTypes) {
             R"(scene.json: shapes[0].type: unknown shape type "Line" (did you mean "line"?))");
   EXPECT_EQ(error_of(with_shapes(R"({"type": "circle"})")),
             R"(scene.json: shapes[0].type: unknown shape type "circle" (expected "line", )"
-            R"("polyline", or "polygon"))");
-  for (const char* later : {"flood_fill", "boundary_fill", "clip", "group", "ifs"}) {
-    EXPECT_EQ(error_of(with_shapes(R"({"type": ")" + std::string(later) + R"(", "seed": [1, 1]})")),
-              "scene.json: shapes[0].type: this version of rastrum does not render \"" +
-                  std::string(later) +
-                  "\" shapes yet (it renders \"line\", \"polyline\", or "
-                  "\"polygon\")");
-  }
+            R"("polyline", "polygon", "flood_fill", "boundary_fill", "clip", or "group"))");
+  EXPECT_EQ(error_of(with_shapes(R"({"type": "ifs", "preset": "fern"})")),
+            "scene.json: shapes[0].type: this version of rastrum does not render \"ifs\" shapes "
+            "yet (it renders \"line\", \"polyline\", \"polygon\", \"flood_fill\", "
+            "\"boundary_fill\", \"clip\", or \"group\")");
   EXPECT_EQ(
       error_of(with_shapes(R"({"type": "flood-fill"})")),
       R"(scene.json: shapes[0].type: unknown shape type "flood-fill" (did you mean "flood_fill"?))");
@@ -332,10 +329,6 @@ TEST(SceneParse, AlgorithmsAndRules) {
       error_of(with_shapes(R"({"type": "polygon", "points": [[0, 0], [5, 0], [0, 5]],
                                      "fill_rule": "winding"})")),
       R"(scene.json: shapes[0].fill_rule: unknown fill rule "winding" (expected "even-odd" or "nonzero"))");
-  EXPECT_EQ(error_of(with_shapes(R"({"type": "polygon", "points": [[0, 0], [5, 0], [0, 5]],
-                                     "algorithm": "half-space"})")),
-            "scene.json: shapes[0].algorithm: the half-space rasterizer is not available in "
-            "this version of rastrum (use \"scanline\")");
   EXPECT_EQ(
       error_of(with_shapes(R"({"type": "polygon", "points": [[0, 0], [5, 0], [0, 5]],
                                      "algorithm": "halfspace"})")),

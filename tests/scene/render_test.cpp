@@ -202,20 +202,6 @@ TEST(SceneRender, HugeCoordinatesAreClippedCheaply) {
   EXPECT_EQ(image.at(0, 0), (Rgba8{255, 0, 0, 255}));
 }
 
-TEST(SceneRender, HalfSpaceIsRefusedByTheRenderer) {
-  Scene scene;
-  scene.canvas = {4, 4, kBlack};
-  PolygonShape polygon;
-  polygon.points = {{0, 0}, {4, 0}, {0, 4}};
-  polygon.algorithm = PolygonAlgorithm::half_space;
-  scene.shapes.emplace_back(LineShape{});
-  scene.shapes.emplace_back(polygon);
-  auto image = render_scene(scene);
-  ASSERT_FALSE(image.ok());
-  EXPECT_EQ(image.error().message,
-            "shapes[1]: the half-space rasterizer is not available in this version of rastrum");
-}
-
 TEST(SceneRender, ProgressIsReportedPerShape) {
   Scene scene;
   scene.canvas = {4, 4, kBlack};

@@ -61,7 +61,14 @@ TEST(SceneShowcase, EachPanelDrawsOnlyInsideItsArea) {
 
 TEST(SceneShowcase, UsesEveryShapeAlgorithmAndRule) {
   std::map<std::string, int> used;
-  for (const Shape& shape : showcase_scene().shapes) {
+  // Walks the shape tree with an explicit list: clips and groups hold shapes.
+  std::vector<const Shape*> pending;
+  const Scene scene = showcase_scene();
+  for (const Shape& shape : scene.shapes)
+    pending.push_back(&shape);
+  while (!pending.empty()) {
+    const Shape* shape = pending.back();
+    pending.pop_back();
     std::visit(
         [&](const auto& s) {
           using T = std::decay_t<decltype(s)>;
@@ -69,15 +76,36 @@ TEST(SceneShowcase, UsesEveryShapeAlgorithmAndRule) {
             used[s.algorithm == LineAlgorithm::dda ? "line dda" : "line midpoint"]++;
           } else if constexpr (std::is_same_v<T, PolylineShape>) {
             used[s.closed ? "polyline closed" : "polyline open"]++;
-          } else {
+          } else if constexpr (std::is_same_v<T, PolygonShape>) {
             used[s.fill_rule == FillRule::even_odd ? "polygon even-odd" : "polygon nonzero"]++;
+            used[s.algorithm == PolygonAlgorithm::scanline ? "polygon scanline"
+                                                           : "polygon half-space"]++;
             if (s.color.a != 255) used["polygon translucent"]++;
+          } else if constexpr (std::is_same_v<T, FloodFillShape>) {
+            used[s.connectivity == raster::Connectivity::four ? "flood 4" : "flood 8"]++;
+          } else if constexpr (std::is_same_v<T, BoundaryFillShape>) {
+            used[s.connectivity == raster::Connectivity::four ? "boundary 4" : "boundary 8"]++;
+          } else if constexpr (std::is_same_v<T, ClipShape>) {
+            used[s.polygon_algorithm == PolygonClipAlgorithm::sutherland_hodgman
+                     ? "clip sutherland-hodgman"
+                     : "clip weiler-atherton"]++;
+            used[s.line_algorithm == raster::LineClipper::cohen_sutherland ? "clip cohen-sutherland"
+                                                                           : "clip liang-barsky"]++;
+            for (const Shape& child : s.shapes)
+              pending.push_back(&child);
+          } else {
+            used["group"]++;
+            for (const Shape& child : s.shapes)
+              pending.push_back(&child);
           }
         },
-        shape);
+        *shape);
   }
-  for (const char* what : {"line dda", "line midpoint", "polyline closed", "polygon even-odd",
-                           "polygon nonzero", "polygon translucent"})
+  for (const char* what :
+       {"line dda", "line midpoint", "polyline closed", "polygon even-odd", "polygon nonzero",
+        "polygon translucent", "polygon scanline", "polygon half-space", "flood 4", "flood 8",
+        "boundary 4", "boundary 8", "clip sutherland-hodgman", "clip weiler-atherton",
+        "clip cohen-sutherland", "clip liang-barsky", "group"})
     EXPECT_GT(used[what], 0) << what;
 }
 

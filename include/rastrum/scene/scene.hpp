@@ -10,7 +10,16 @@
 // - "canvas" with "width" and "height" is required; "background" defaults to "#000000".
 //   "shapes" may be left out (an empty canvas).
 // - Defaults: "color" "#ffffff"; line/polyline "algorithm" "midpoint"; polyline "closed"
-//   false; polygon "fill_rule" "even-odd" and "algorithm" "scanline".
+//   false; polygon "fill_rule" "even-odd" and "algorithm" "scanline"; fill "connectivity"
+//   4; clip "line_algorithm" "cohen-sutherland" and "polygon_algorithm"
+//   "sutherland-hodgman"; a group's "transform" the identity.
+// - "clip" and "group" nest up to kMaxNesting levels (deeper is an error, not a stack
+//   overflow). A clip window is in canvas coordinates: groups around it do not move it,
+//   and nested windows intersect.
+// - A fill's seed is a pixel [i, j]; under a group it is transformed and rounded like a
+//   line end point. A seed outside the canvas is an error; one outside an enclosing clip
+//   window fills nothing. Inside a clip, a fill reads and writes only the window's pixels
+//   (xmin <= i < xmax, ymin <= j < ymax, as for polygons).
 // - Integers (sizes, line coordinates, colour channels) may be written as reals when their
 //   value is whole (3.0, 1e3): JSON does not tell the two apart.
 // - Unknown keys and duplicate keys are errors (both would otherwise be silently ignored).
@@ -27,6 +36,7 @@
 #include "rastrum/core/image.hpp"
 #include "rastrum/core/result.hpp"
 #include "rastrum/core/vec.hpp"
+#include "rastrum/raster/fill.hpp"
 #include "rastrum/raster/line.hpp"
 #include "rastrum/raster/polygon.hpp"
 
@@ -74,7 +84,50 @@ struct PolygonShape {
   friend bool operator==(const PolygonShape&, const PolygonShape&) = default;
 };
 
-using Shape = std::variant<LineShape, PolylineShape, PolygonShape>;
+// "type": "flood_fill": recolours the connected region of the seed pixel's colour.
+struct FloodFillShape {
+  Point2i seed;
+  Rgba8 color = kDefaultColor;
+  raster::Connectivity connectivity = raster::Connectivity::four;
+  friend bool operator==(const FloodFillShape&, const FloodFillShape&) = default;
+};
+
+// "type": "boundary_fill": fills from the seed up to pixels of the boundary colour.
+struct BoundaryFillShape {
+  Point2i seed;
+  Rgba8 boundary = kDefaultColor;
+  Rgba8 color = kDefaultColor;
+  raster::Connectivity connectivity = raster::Connectivity::four;
+  friend bool operator==(const BoundaryFillShape&, const BoundaryFillShape&) = default;
+};
+
+enum class PolygonClipAlgorithm { sutherland_hodgman, weiler_atherton };
+
+struct ClipShape;
+struct GroupShape;
+using Shape = std::variant<LineShape, PolylineShape, PolygonShape, FloodFillShape,
+                           BoundaryFillShape, ClipShape, GroupShape>;
+
+// Nesting limit of "clip" and "group".
+inline constexpr int kMaxNesting = 32;
+
+// "type": "clip": its shapes clipped to the window [xmin, ymin, xmax, ymax] (canvas
+// coordinates, xmin <= xmax and ymin <= ymax).
+struct ClipShape {
+  double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
+  raster::LineClipper line_algorithm = raster::LineClipper::cohen_sutherland;
+  PolygonClipAlgorithm polygon_algorithm = PolygonClipAlgorithm::sutherland_hodgman;
+  std::vector<Shape> shapes;
+  friend bool operator==(const ClipShape&, const ClipShape&) = default;
+};
+
+// "type": "group": its shapes under the transform, the OPs composed in list order (the
+// first OP acts first) into one matrix.
+struct GroupShape {
+  Mat3 transform = Mat3::identity();
+  std::vector<Shape> shapes;
+  friend bool operator==(const GroupShape&, const GroupShape&) = default;
+};
 
 struct Scene {
   Canvas canvas;
@@ -91,7 +144,7 @@ struct RenderOptions {
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
-// Draws one shape into an image (clipped to it).
+// Draws one shape into an image (clipped to it); "clip" and "group" draw their shapes.
 Status draw_shape(Image& image, const Shape& shape);
 
 // Renders the scene onto a new canvas-sized image. Errors name the shape ("shapes[2]: ...").
