@@ -6,7 +6,7 @@
 // pixels. Every filled run is maximal (its left and right neighbours are not inside) and is
 // filled as soon as it is found, then queued once; taken from the queue, it explores the
 // row beyond it and the parts of the row behind it that its parent run did not cover. So
-// the work list holds filled runs, at most one entry (24 bytes) per span of the region.
+// the work list holds filled runs, at most one entry (12 bytes) per span of the region.
 #include "rastrum/raster/fill.hpp"
 
 #include <algorithm>
@@ -217,11 +217,29 @@ struct Bounds {
 
 // A filled run [begin, end) of row `row`, found from the run [parent_begin, parent_end) of
 // row `row - dir`; its neighbours in the rows above and below are yet to be explored.
-struct FilledSpan {
-  std::int32_t row, dir;
-  std::int32_t begin, end;
-  std::int32_t parent_begin, parent_end;
+// 12 bytes, so that the list stays small and dense: columns fit 16 bits (kMaxImageSide is
+// 2^14, windows reach one pixel past the image), the direction takes the row's low bit.
+class FilledSpan {
+ public:
+  FilledSpan(int row, int dir, int begin, int end, int parent_begin, int parent_end)
+      : row_and_dir_(std::uint32_t(row) << 1 | std::uint32_t(dir > 0)),
+        begin_(std::int16_t(begin)),
+        end_(std::int16_t(end)),
+        parent_begin_(std::int16_t(parent_begin)),
+        parent_end_(std::int16_t(parent_end)) {}
+  int row() const { return int(row_and_dir_ >> 1); }
+  int dir() const { return (row_and_dir_ & 1) ? 1 : -1; }
+  int begin() const { return begin_; }
+  int end() const { return end_; }
+  int parent_begin() const { return parent_begin_; }
+  int parent_end() const { return parent_end_; }
+
+ private:
+  std::uint32_t row_and_dir_;
+  std::int16_t begin_, end_, parent_begin_, parent_end_;
 };
+static_assert(sizeof(FilledSpan) == 12);
+static_assert(kMaxImageSide < (1 << 15));
 
 template <class Region>
 void span_fill(Region& region, const Bounds& bounds, int seed_x, int seed_y,
@@ -246,7 +264,7 @@ void span_fill(Region& region, const Bounds& bounds, int seed_x, int seed_y,
       region.fill(row, l, r);
       stats.pixels += std::uint64_t(r - l);
       ++stats.spans;
-      pending.push_back({row, dir, l, r, parent_begin, parent_end});
+      pending.emplace_back(row, dir, l, r, parent_begin, parent_end);
       x = r + 1;  // pixel r is not inside
     }
     stats.peak_pending = std::max<std::uint64_t>(stats.peak_pending, pending.size());
@@ -267,18 +285,19 @@ void span_fill(Region& region, const Bounds& bounds, int seed_x, int seed_y,
   while (!pending.empty()) {
     const FilledSpan s = pending.back();
     pending.pop_back();
-    const int next = s.row + s.dir;
+    const int row = s.row(), dir = s.dir(), begin = s.begin(), end = s.end();
+    const int next = row + dir;
     if (next >= bounds.ybegin && next < bounds.yend) {
-      explore(next, s.begin - reach, s.end + reach, s.dir, s.begin, s.end);
+      explore(next, begin - reach, end + reach, dir, begin, end);
     }
     // Behind: the neighbours [begin - reach, end + reach) of row - dir, less the parent run
     // (filled) and the pixels just outside it (not inside, since runs are maximal).
-    const int back = s.row - s.dir;
-    if (s.begin - reach < s.parent_begin - 1) {
-      explore(back, s.begin - reach, s.parent_begin - 1, -s.dir, s.begin, s.end);
+    const int back = row - dir;
+    if (begin - reach < s.parent_begin() - 1) {
+      explore(back, begin - reach, s.parent_begin() - 1, -dir, begin, end);
     }
-    if (s.end + reach > s.parent_end + 1) {
-      explore(back, s.parent_end + 1, s.end + reach, -s.dir, s.begin, s.end);
+    if (end + reach > s.parent_end() + 1) {
+      explore(back, s.parent_end() + 1, end + reach, -dir, begin, end);
     }
   }
 }
