@@ -12,3 +12,10 @@ add_executable(rastrum_fuzz_clip fuzz_clip.cpp)
 target_link_libraries(rastrum_fuzz_clip PRIVATE rastrum::geometry)
 target_link_options(rastrum_fuzz_clip PRIVATE -fsanitize=fuzzer)
 rastrum_warnings(rastrum_fuzz_clip)
+
+#   ./build-fuzz/bin/rastrum_fuzz_wkt -dict=tests/fuzz/wkt.dict -max_total_time=60 \
+#       CORPUS_COPY tests/fuzz/corpus-wkt
+add_executable(rastrum_fuzz_wkt fuzz_wkt.cpp)
+target_link_libraries(rastrum_fuzz_wkt PRIVATE rastrum::geometry)
+target_link_options(rastrum_fuzz_wkt PRIVATE -fsanitize=fuzzer)
+rastrum_warnings(rastrum_fuzz_wkt)
