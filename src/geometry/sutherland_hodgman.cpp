@@ -264,7 +264,7 @@ long double wide_signed_area(const Ring& ring) {
 }
 
 // A finished ring as the clipper returns it: repeated points removed, none when fewer than
-// 3 points or no area remain, turned to the wanted orientation; `edges` gets the origin of
+// 3 points remain or all lie on one line, turned to the wanted orientation; `edges` gets the origin of
 // each edge.
 Ring finish_ring(std::vector<StreamVertex> stream, bool counter_clockwise,
                  std::vector<EdgeOrigin>& edges) {
@@ -286,11 +286,13 @@ Ring finish_ring(std::vector<StreamVertex> stream, bool counter_clockwise,
   Ring points;
   for (const StreamVertex& v : ring)
     points.push_back(v.point);
+  // A ring that is not on one line is kept even when its signed area is zero: a
+  // self-intersecting ring such as a figure eight has lobes of opposite signs that cover
+  // pixels (and keeps its orientation, there being none to correct).
   const long double area = wide_signed_area(points);
-  if (area == 0) return {};
   const std::size_t n = ring.size();
   edges.resize(n);
-  if ((area > 0) == counter_clockwise) {
+  if (area == 0 || (area > 0) == counter_clockwise) {
     for (std::size_t k = 0; k < n; ++k)
       edges[k] = ring[(k + 1) % n].incoming;
     return points;
