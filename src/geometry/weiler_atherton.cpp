@@ -37,15 +37,11 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 
 enum class Side : std::uint8_t { outside, inside, boundary };
 
-// How a piece begins: at an input vertex that lies strictly off the other input's
-// boundary, at a single proper crossing, or anywhere else (a touch, several events at one
-// point, a vertex on the other boundary).
-enum class Start : std::uint8_t { clean_vertex, crossing, degenerate };
-
 struct Edge {
   Point2d a, b;
   double xmin, xmax, ymin, ymax;
   std::uint32_t next;    // the following edge of the same ring
+  std::uint32_t prev;    // the preceding one
   std::uint32_t origin;  // index of the input edge
   std::uint32_t ring;    // the input ring, numbered as EdgeOrigin::ring
   std::uint8_t input;    // 0: subject, 1: window
@@ -57,19 +53,32 @@ struct RingRange {
   bool hole;
 };
 
+// Where a point lies on the other input's boundary: on edge `edge`, at its first vertex
+// or inside it. Lets the side of a piece that starts there be decided locally and exactly.
+struct Contact {
+  std::uint32_t edge = kNone;
+  bool at_vertex = false;
+};
+
 struct Event {
   std::uint32_t edge;
   double key;  // position along the edge
   Point2d p;
   bool crossing;
+  Contact contact;  // for a touch: the other input's vertex that lies here
 };
 
 struct Piece {
   Point2d from, to;
   std::uint32_t edge;
-  Start start;
+  bool at_vertex;    // `from` is the input vertex where the edge begins
+  bool on_boundary;  // `from` lies on the other input's boundary
+  // Proper crossings (with edges of the other input) whose rounded points fell on `from`:
+  // all of them, and those of this piece's own edge, which lie after `from`.
+  std::uint8_t flips, flips_after;
   bool to_clean;      // `to` is an input vertex strictly off the other boundary
   bool overlap_edge;  // its edge overlaps an edge of the other input somewhere
+  Contact contact;    // where `from` lies on the other boundary, when known
 };
 
 struct Kept {
@@ -151,8 +160,10 @@ struct WeilerAthertonClipper::Scratch {
   std::vector<std::pair<double, std::uint32_t>> order;
   std::vector<std::uint32_t> active;
   std::vector<Event> events;
-  std::vector<std::uint8_t> degenerate_start;  // per edge: its first vertex is degenerate
-  std::vector<std::uint8_t> overlapping;       // per edge: overlaps an edge of the other input
+  std::vector<std::uint8_t> degenerate_start;        // per edge: its first vertex is degenerate
+  std::vector<Contact> start_contact;                // per edge: where that vertex lies
+  std::vector<std::uint8_t> start_flips, end_flips;  // crossings rounded onto its ends
+  std::vector<std::uint8_t> overlapping;  // per edge: overlaps an edge of the other input
   std::vector<Piece> pieces[2];
   std::vector<std::uint32_t> ring_piece_first[2];  // per ring, its first piece; one extra at end
   std::vector<Segment> overlap_pieces[2];          // sorted
@@ -176,11 +187,21 @@ struct WeilerAthertonClipper::Scratch {
   Status sweep();
   Status check_same_input(std::uint32_t i, std::uint32_t j);
   void split_pair(std::uint32_t i, std::uint32_t j);
-  void mark_start(std::uint32_t e) { degenerate_start[e] = 1; }
-  void mark_end(std::uint32_t e) { degenerate_start[edges[e].next] = 1; }
-  void add_touch(std::uint32_t e, Point2d p) {
-    events.push_back({e, key_along(edges[e], p), p, false});
+  void mark_start(std::uint32_t e, Contact c = {}) {
+    degenerate_start[e] = 1;
+    if (start_contact[e].edge == kNone) start_contact[e] = c;
   }
+  void mark_end(std::uint32_t e, Contact c = {}) { mark_start(edges[e].next, c); }
+  // p (on the closed edge f) as a contact with f.
+  Contact contact_on(Point2d p, std::uint32_t f) const {
+    if (p == edges[f].a) return {f, true};
+    if (p == edges[f].b) return {edges[f].next, true};
+    return {f, false};
+  }
+  void add_touch(std::uint32_t e, Point2d p, Contact c) {
+    events.push_back({e, key_along(edges[e], p), p, false, c});
+  }
+  Side local_side(const Piece& piece) const;
   void make_pieces(std::uint8_t input);
   Side point_side(Point2d p, std::uint8_t input) const;
   Side ring_side(Point2d p, const RingRange& ring) const;
@@ -413,12 +434,14 @@ void WeilerAthertonClipper::Scratch::split_pair(std::uint32_t i, std::uint32_t j
     auto place = [&](Point2d q, double lo, double hi, std::uint32_t onto, bool is_start,
                      std::uint32_t owner) {
       if (at(q) < lo || at(q) > hi) return;
+      const Contact on = contact_on(q, onto);
       if (is_start) {
-        mark_start(owner);
+        mark_start(owner, on);
       } else {
-        mark_end(owner);
+        mark_end(owner, on);
       }
-      if (at(q) > lo && at(q) < hi) add_touch(onto, q);
+      if (at(q) > lo && at(q) < hi)
+        add_touch(onto, q, {is_start ? owner : edges[owner].next, true});
     };
     place(c, e_lo, e_hi, i, true, j);
     place(d, e_lo, e_hi, i, false, j);
@@ -430,26 +453,26 @@ void WeilerAthertonClipper::Scratch::split_pair(std::uint32_t i, std::uint32_t j
   if (o1 == 0 || o2 == 0 || o3 == 0 || o4 == 0) {
     // A vertex of one lies on the other (closed) segment.
     if (o1 == 0) {
-      if (c != a && c != b) add_touch(i, c);
-      mark_start(j);
+      if (c != a && c != b) add_touch(i, c, {j, true});
+      mark_start(j, contact_on(c, i));
     }
     if (o2 == 0) {
-      if (d != a && d != b) add_touch(i, d);
-      mark_end(j);
+      if (d != a && d != b) add_touch(i, d, {f.next, true});
+      mark_end(j, contact_on(d, i));
     }
     if (o3 == 0) {
-      if (a != c && a != d) add_touch(j, a);
-      mark_start(i);
+      if (a != c && a != d) add_touch(j, a, {i, true});
+      mark_start(i, contact_on(a, j));
     }
     if (o4 == 0) {
-      if (b != c && b != d) add_touch(j, b);
-      mark_end(i);
+      if (b != c && b != d) add_touch(j, b, {e.next, true});
+      mark_end(i, contact_on(b, j));
     }
     return;
   }
   const Point2d p = crossing_point(e, f);
-  events.push_back({i, key_along(e, p), p, true});
-  events.push_back({j, key_along(f, p), p, true});
+  events.push_back({i, key_along(e, p), p, true, {}});
+  events.push_back({j, key_along(f, p), p, true, {}});
 }
 
 Status WeilerAthertonClipper::Scratch::sweep() {
@@ -498,26 +521,75 @@ void WeilerAthertonClipper::Scratch::make_pieces(std::uint8_t input) {
     firsts.push_back(static_cast<std::uint32_t>(out.size()));
     for (std::uint32_t k = r.first; k < r.first + r.count; ++k) {
       const Edge& e = edges[k];
-      Point2d current = e.a;
-      Start start = degenerate_start[k] ? Start::degenerate : Start::clean_vertex;
+      Piece piece{e.a,
+                  e.b,
+                  k,
+                  true,
+                  degenerate_start[k] != 0,
+                  static_cast<std::uint8_t>(end_flips[e.prev] + start_flips[k]),
+                  start_flips[k],
+                  false,
+                  overlapping[k] != 0,
+                  start_contact[k]};
       for (; ev != events.end() && ev->edge == k; ++ev) {
-        if (ev->p == current) {
-          start = Start::degenerate;  // merged events: nothing certain about the flip
+        if (ev->p == e.a || ev->p == e.b) continue;  // counted on the vertex already
+        if (ev->p == piece.from) {
+          // Several events at one point.
+          if (ev->crossing) {
+            ++piece.flips;
+            ++piece.flips_after;
+          } else {
+            piece.on_boundary = true;
+            if (piece.contact.edge == kNone) piece.contact = ev->contact;
+          }
           continue;
         }
-        if (ev->p == e.b) continue;  // marked on the next vertex already
-        out.push_back({current, ev->p, k, start, false, overlapping[k] != 0});
-        current = ev->p;
-        start = ev->crossing ? Start::crossing : Start::degenerate;
+        piece.to = ev->p;
+        out.push_back(piece);
+        piece.from = ev->p;
+        piece.at_vertex = false;
+        piece.on_boundary = !ev->crossing;
+        piece.flips = piece.flips_after = ev->crossing ? 1 : 0;
+        piece.contact = ev->contact;
       }
-      out.push_back({current, e.b, k, start, degenerate_start[e.next] == 0, overlapping[k] != 0});
+      piece.to = e.b;
+      piece.to_clean = degenerate_start[e.next] == 0 && end_flips[k] == 0;
+      out.push_back(piece);
     }
   }
   firsts.push_back(static_cast<std::uint32_t>(out.size()));
 }
 
+// The side of a piece that starts on the other boundary, from the other input's edge or
+// corner there and the piece's direction (towards its edge's exact end), all exact.
+Side WeilerAthertonClipper::Scratch::local_side(const Piece& piece) const {
+  if (piece.contact.edge == kNone) return Side::boundary;
+  const Edge& f = edges[piece.contact.edge];
+  const Point2d q = edges[piece.edge].b;
+  auto side_of = [](bool inside) { return inside ? Side::inside : Side::outside; };
+  if (!piece.contact.at_vertex) {
+    const int o = orient2d(f.a, f.b, q);
+    return o == 0 ? Side::boundary : side_of(o > 0);
+  }
+  // At a corner v of the other input, whose interior is on the left of p -> v -> n.
+  const Point2d p = edges[f.prev].a, v = f.a, n = f.b;
+  const int after = orient2d(v, n, q), before = orient2d(p, v, q);
+  if ((after == 0 && dot(n - v, q - v) > 0) || (before == 0 && dot(p - v, q - v) > 0)) {
+    return Side::boundary;  // along one of the corner's edges
+  }
+  const int turn = orient2d(p, v, n);
+  if (turn > 0) return side_of(before > 0 && after > 0);
+  if (turn < 0) return side_of(before > 0 || after > 0);
+  return side_of(after > 0);
+}
+
 Side WeilerAthertonClipper::Scratch::classify(const Piece& piece, std::uint8_t other) const {
-  if (piece.start == Start::clean_vertex) return point_side(piece.from, other);
+  auto flipped = [&piece](Side s) {
+    if (piece.flips_after % 2 == 0 || s == Side::boundary) return s;
+    return s == Side::inside ? Side::outside : Side::inside;
+  };
+  if (piece.at_vertex && !piece.on_boundary) return flipped(point_side(piece.from, other));
+  if (const Side s = local_side(piece); s != Side::boundary) return flipped(s);
   if (piece.to_clean) return point_side(piece.to, other);
   // Between two computed points: a point inside the piece, off the other boundary (the
   // piece crosses it nowhere, so only rounding can put a sample on it).
@@ -556,9 +628,10 @@ void WeilerAthertonClipper::Scratch::classify_pieces(std::uint8_t input) {
           continue;
         }
       }
-      if (known && piece.start == Start::crossing) {
-        side = side == Side::inside ? Side::outside : Side::inside;
-      } else if (!known || piece.start != Start::clean_vertex) {
+      if (known && !piece.on_boundary) {
+        // The side changes at each proper crossing and nowhere else.
+        if (piece.flips % 2) side = side == Side::inside ? Side::outside : Side::inside;
+      } else {
         side = classify(piece, other);
         known = side != Side::boundary;
       }
@@ -811,7 +884,10 @@ Result<MultiPolygon> WeilerAthertonClipper::intersect(const MultiPolygon& subjec
   if (Status st = s.load(window, 1); !st.ok()) return st.error();
   s.orient_rings(0);
   s.orient_rings(1);
+  for (std::uint32_t k = 0; k < s.edges.size(); ++k)
+    s.edges[s.edges[k].next].prev = k;
   s.degenerate_start.assign(s.edges.size(), 0);
+  s.start_contact.assign(s.edges.size(), Contact{});
   s.overlapping.assign(s.edges.size(), 0);
   if (Status st = s.sweep(); !st.ok()) return st.error();
   for (std::uint8_t input = 0; input < 2; ++input) {
@@ -820,11 +896,20 @@ Result<MultiPolygon> WeilerAthertonClipper::intersect(const MultiPolygon& subjec
   std::sort(s.events.begin(), s.events.end(), [](const Event& x, const Event& y) {
     return x.edge < y.edge || (x.edge == y.edge && x.key < y.key);
   });
-  // An event that landed on an end of its edge makes that vertex degenerate.
+  // Events on an end of their edge: a touch puts that vertex on the other boundary; a
+  // crossing whose rounded point fell there is counted on the vertex.
+  s.start_flips.assign(s.edges.size(), 0);
+  s.end_flips.assign(s.edges.size(), 0);
   for (const Event& ev : s.events) {
     const Edge& e = s.edges[ev.edge];
-    if (ev.p == e.a) s.mark_start(ev.edge);
-    if (ev.p == e.b) s.mark_end(ev.edge);
+    if (ev.crossing) {
+      s.start_flips[ev.edge] += ev.p == e.a;
+      s.end_flips[ev.edge] += ev.p == e.b;
+    } else if (ev.p == e.a) {
+      s.mark_start(ev.edge, ev.contact);
+    } else if (ev.p == e.b) {
+      s.mark_end(ev.edge, ev.contact);
+    }
   }
   for (std::uint8_t input = 0; input < 2; ++input)
     s.make_pieces(input);

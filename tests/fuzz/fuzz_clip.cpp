@@ -1,7 +1,7 @@
 // Fuzz target for the polygon clippers: any bytes become a subject and a window; clipping
 // must not crash or hang and must give either a clear error or a valid result (rings of 3
 // or more finite vertices, shells counter-clockwise, holes clockwise, origins for every
-// edge, no more area than either input; on grid inputs every ring simple).
+// edge; on grid inputs also every ring simple and no more area than either input).
 //
 // Input: byte 0 chooses the coordinates (even: a small integer grid, odd: raw doubles),
 // then records: a header byte (bit 0: window, bit 1: a hole of the last polygon, bits 2-5:
@@ -92,8 +92,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     require(!result.error().message.empty());
     return 0;
   }
-  const double bound = std::fmin(area(polygons[0]), area(polygons[1]));
-  require(area(*result) <= bound * (1 + 1e-9) + 1e-9);
+  // On the grid the crossings are rounded far below its spacing, so the area cannot grow.
+  // Raw doubles may span 1e-300 to 1e150 in one ring, where a rounded crossing on an edge
+  // 1e120 long moves by more than the polygons are wide: only the structure is checked.
+  if (!raw) {
+    const double bound = std::fmin(area(polygons[0]), area(polygons[1]));
+    require(area(*result) <= bound * (1 + 1e-9) + 1e-9);
+  }
   require(origins.size() == result->size());
   for (std::size_t p = 0; p < result->size(); ++p) {
     const Polygon& poly = (*result)[p];
