@@ -253,13 +253,16 @@ TEST(FillOracle, RowsAtEveryAlignment) {
   }
 }
 
+// A maze of about 4096 x 4096: corridors a pixel wide, 4 million cells, so the work list
+// holds the branches still to visit.
 TEST(FillOracle, LargeMazeAgainstOracle) {
   std::mt19937 rng(99);
-  const Image input = random_maze(rng, 1023, 1023, kBlack, kWhite, 400);
+  const Image input = random_maze(rng, 4095, 4095, kBlack, kWhite, 20000);
   expect_matches_oracle(input, {1, 1}, Kind::flood, kBlack, kRed, Connectivity::four,
                         input.bounds(), "flood 4");
-  expect_matches_oracle(input, {1, 1}, Kind::boundary, kBlack, kGlass, Connectivity::eight,
-                        input.bounds(), "boundary 8");
+  const Image smaller = random_maze(rng, 1023, 1023, kBlack, kWhite, 400);
+  expect_matches_oracle(smaller, {1, 1}, Kind::boundary, kBlack, kGlass, Connectivity::eight,
+                        smaller.bounds(), "boundary 8");
 }
 
 // ---------------------------------------------------------------------------------------
