@@ -2,12 +2,14 @@
 // format checked against the same shapes drawn unclipped and masked, or moved by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "rastrum/geometry/clip_polygon.hpp"
 #include "rastrum/scene/scene.hpp"
 
 namespace rastrum::scene {
@@ -112,6 +114,50 @@ TEST(SceneClip, PolygonPixelsAreTheUnclippedOnesInsideTheWindow) {
     }
   }
   EXPECT_EQ(cases, 1200);
+}
+
+// Simple (star-shaped) polygons, so that Weiler-Atherton does the clipping, with vertices
+// on the grid, on half-integers (edges through sample points) and anywhere.
+TEST(SceneClip, SimplePolygonPixelsAreTheUnclippedOnesInsideTheWindow) {
+  std::mt19937 rng(13);
+  constexpr int kSize = 48;
+  std::uniform_real_distribution<double> u01(0, 1);
+  int accepted = 0;
+  for (int t = 0; t < 500; ++t) {
+    const int kind = t % 3;
+    PolygonShape polygon;
+    const int n = 3 + int(rng() % 14);
+    std::vector<double> angles(std::size_t(n), 0.0);
+    for (double& a : angles)
+      a = u01(rng) * 2 * 3.14159265358979;
+    std::sort(angles.begin(), angles.end());
+    for (double a : angles) {
+      const double r = 4 + u01(rng) * 26;
+      Point2d p{24 + r * std::cos(a), 24 + r * std::sin(a)};
+      if (kind == 0) p = {std::round(p.x), std::round(p.y)};
+      if (kind == 1) p = {std::round(p.x * 2) / 2, std::round(p.y * 2) / 2};
+      polygon.points.push_back(p);
+    }
+    polygon.algorithm = t % 2 ? PolygonAlgorithm::half_space : PolygonAlgorithm::scanline;
+    double x0 = coordinate(rng, kind, kSize), x1 = coordinate(rng, kind, kSize);
+    double y0 = coordinate(rng, kind, kSize), y1 = coordinate(rng, kind, kSize);
+    if (x0 > x1) std::swap(x0, x1);
+    if (y0 > y1) std::swap(y0, y1);
+    // Weiler-Atherton accepts most (the scene falls back to Sutherland-Hodgman otherwise).
+    const geometry::Ring box = {{0, 0}, {kSize, 0}, {kSize, kSize}, {0, kSize}};
+    // (Rounding vertices to the grid can make an edge touch another: not simple.)
+    accepted += geometry::clip_weiler_atherton({{polygon.points, {}}}, {{box, {}}}).ok();
+    const Image full = render(on_canvas(kSize, kSize, {polygon}));
+    const Image expected = masked(full, x0, y0, x1, y1, false);
+    for (auto algorithm :
+         {PolygonClipAlgorithm::weiler_atherton, PolygonClipAlgorithm::sutherland_hodgman}) {
+      const Image clipped =
+          render(on_canvas(kSize, kSize, {clip_of(x0, y0, x1, y1, {polygon}, algorithm)}));
+      ASSERT_EQ(differing_pixels(clipped, expected), 0)
+          << "case " << t << " algorithm " << int(algorithm);
+    }
+  }
+  EXPECT_GT(accepted, 400);
 }
 
 // The same for lines: xmin <= i <= xmax, ymin <= j <= ymax.
