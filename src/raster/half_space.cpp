@@ -42,6 +42,10 @@
 #include <cstdint>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "raster/half_space_p.hpp"
 #include "rastrum/core/predicates.hpp"
 
@@ -125,21 +129,20 @@ class HalfSpaceScanner {
 
   void run(const std::function<void(Span)>& emit) {
     if (edges_.empty()) return;
-    std::sort(edges_.begin(), edges_.end(),
-              [](const Edge& a, const Edge& b) { return a.j_first < b.j_first; });
+    sort_by_first_row();
     std::size_t next_edge = 0;
-    int band_first = edges_.front().j_first;
+    int band_first = edges_[order_.front()].j_first;
     while (true) {
       // Drop the edges that ended below this band; jump over bands without edges.
       std::erase_if(active_, [&](std::uint32_t k) { return edges_[k].j_last < band_first; });
       if (active_.empty()) {
-        if (next_edge == edges_.size()) break;
-        band_first = std::max(band_first, edges_[next_edge].j_first);
+        if (next_edge == order_.size()) break;
+        band_first = std::max(band_first, edges_[order_[next_edge]].j_first);
       }
       const int band_last = int(std::min<std::int64_t>(std::int64_t(band_first) + kBandRows - 1,
                                                        std::int64_t(y_end_) - 1));
-      while (next_edge < edges_.size() && edges_[next_edge].j_first <= band_last) {
-        active_.push_back(std::uint32_t(next_edge++));
+      while (next_edge < order_.size() && edges_[order_[next_edge]].j_first <= band_last) {
+        active_.push_back(order_[next_edge++]);
       }
       scan_band(band_first, band_last);
       for (int r = 0; r <= band_last - band_first; ++r) {
@@ -153,6 +156,34 @@ class HalfSpaceScanner {
   }
 
  private:
+  // order_: the edge indices by first row. A counting sort (the scanline path's edge
+  // table) when the rows are not many more than the edges, else a comparison sort.
+  void sort_by_first_row() {
+    int lowest = edges_.front().j_first, highest = lowest;
+    for (const Edge& e : edges_) {
+      lowest = std::min(lowest, e.j_first);
+      highest = std::max(highest, e.j_first);
+    }
+    const auto n = std::uint32_t(edges_.size());
+    order_.resize(n);
+    const std::int64_t rows = std::int64_t(highest) - lowest + 1;
+    if (rows > 4 * std::int64_t(n) + 4096) {
+      for (std::uint32_t k = 0; k < n; ++k)
+        order_[k] = k;
+      std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return edges_[a].j_first < edges_[b].j_first;
+      });
+      return;
+    }
+    std::vector<std::uint32_t> start(std::size_t(rows) + 1, 0);
+    for (const Edge& e : edges_)
+      ++start[std::size_t(e.j_first - lowest) + 1];
+    for (std::size_t r = 0; r + 1 < start.size(); ++r)
+      start[r + 1] += start[r];
+    for (std::uint32_t k = 0; k < n; ++k)
+      order_[start[std::size_t(edges_[k].j_first - lowest)]++] = k;
+  }
+
   // --- Decisions on one pixel --------------------------------------------------------
 
   // Exact: is E(i, j) >= 0, i.e. does the edge cross row j at or left of column i?
@@ -196,43 +227,34 @@ class HalfSpaceScanner {
     return lo;
   }
 
-  // The first column of row j at or right of the crossing, clamped to [x_begin, x_end]:
-  // a guess from the rounded crossing, confirmed (or corrected by a galloping search)
-  // with exact decisions.
+  // The first column of row j at or right of the crossing, clamped to [x_begin, x_end].
   std::int64_t locate_crossing(const Edge& e, int j) const {
     if (stats_) ++stats_->crossings;
-    if (options_.exact_only || !e.fast) return search_crossing(e, j, x_begin_, x_end_, false);
-    const double x = e.xl + (double(j) - e.yl) * e.inverse_slope;
-    if (std::isnan(x)) return search_crossing(e, j, x_begin_, x_end_, true);
-    std::int64_t guess = x_end_;
-    if (x <= double(x_begin_)) {
-      guess = x_begin_;
-    } else if (x < double(x_end_)) {
-      guess = std::int64_t(std::ceil(x));
-    }
-    if (guess < x_end_ && !at_or_left(e, guess, j)) {
-      // The crossing is right of the guess: gallop up to a column at or right of it.
-      std::int64_t below = guess, step = 1;
-      while (true) {
-        const std::int64_t probe = below + step;
-        if (probe >= x_end_) return search_crossing(e, j, below + 1, x_end_, true);
-        if (at_or_left(e, probe, j)) return search_crossing(e, j, below + 1, probe, true);
-        below = probe;
-        step *= 2;
-      }
-    }
-    if (guess > x_begin_ && at_or_left(e, guess - 1, j)) {
-      // The crossing is left of the guess: gallop down.
-      std::int64_t above = guess - 1, step = 1;
-      while (true) {
-        const std::int64_t probe = above - step;
-        if (probe < x_begin_) return search_crossing(e, j, x_begin_, above, true);
-        if (!at_or_left(e, probe, j)) return search_crossing(e, j, probe + 1, above, true);
-        above = probe;
-        step *= 2;
-      }
-    }
-    return guess;
+    return search_crossing(e, j, x_begin_, x_end_, !options_.exact_only);
+  }
+
+  // An interval [lo, hi] that holds the crossing X(j): the rounded crossing widened by
+  // its error bound. With s = fl(j - yl) and p = fl(s * fl(dx / dy)), the rounded
+  // X = fl(xl + p) is within u |xl| + 6.01 u |p| of the exact one (six roundings, one of
+  // them on the sum); 8 u (|xl| + |p|) also covers the rounding of lo and hi themselves,
+  // and the last term any quotient or product in the subnormal range.
+  // False when the rounded values are not finite.
+  static bool crossing_bounds(const Edge& e, int j, double& lo, double& hi) {
+    const double s = double(j) - e.yl;
+    const double p = s * e.inverse_slope;
+    const double x = e.xl + p;
+    const double margin =
+        8 * 0x1p-53 * (std::fabs(e.xl) + std::fabs(p)) + 0x1p-1000 * (1 + std::fabs(s));
+    lo = x - margin;
+    hi = x + margin;
+    return std::isfinite(lo) && std::isfinite(hi);
+  }
+
+  // ceil(v) clamped to [x_begin, x_end].
+  std::int64_t clamped_ceiling(double v) const {
+    if (v <= double(x_begin_)) return x_begin_;
+    if (v >= double(x_end_)) return x_end_;
+    return std::int64_t(std::ceil(v));
   }
 
   // --- One band --------------------------------------------------------------------------
@@ -252,35 +274,51 @@ class HalfSpaceScanner {
     if (tile + 1 < tile_count_) ops_.push_back({tile + 1, 0, 0, r16, r16, d8, OpKind::step});
   }
 
+  // Trivial reject and accept for the rows [ja, jb] of an edge in this band: every tile
+  // left of the crossings' interval rejects all its pixels, every tile right of it accepts
+  // them; the tiles in between are partial. False when that leaves more than
+  // kMaxEdgeTiles partial tiles (or the bounds are not finite): no ops are added then.
+  bool classify_rows(std::uint32_t edge_index, int ja, int jb, int band_first) {
+    const Edge& e = edges_[edge_index];
+    // X(j) is affine in j: smallest on one extreme row, largest on the other.
+    const int j_min = e.dx > 0 ? ja : jb, j_max = e.dx > 0 ? jb : ja;
+    double lo, hi, unused;
+    if (!crossing_bounds(e, j_min, lo, unused) || !crossing_bounds(e, j_max, unused, hi)) {
+      return false;
+    }
+    const std::int64_t first_partial = (clamped_ceiling(lo) - x_begin_) / kTileWidth;
+    const std::int64_t first_accepted =
+        (clamped_ceiling(hi) - x_begin_ + kTileWidth - 1) / kTileWidth;
+    if (first_accepted - first_partial > kMaxEdgeTiles) return false;
+    const auto r0 = std::int16_t(ja - band_first), r1 = std::int16_t(jb - band_first);
+    const auto d8 = std::int8_t(e.dir);
+    for (std::int64_t t = first_partial; t < first_accepted; ++t)
+      ops_.push_back({t, 0, edge_index, r0, r1, d8, OpKind::edge_tile});
+    if (first_accepted < tile_count_) {
+      ops_.push_back({first_accepted, 0, 0, r0, r1, d8, OpKind::step});
+    }
+    return true;
+  }
+
   void classify(std::uint32_t edge_index, int band_first, int band_last) {
     const Edge& e = edges_[edge_index];
     const int ja = std::max(e.j_first, band_first), jb = std::min(e.j_last, band_last);
-    if (options_.exact_only || !e.fast) {
-      for (int j = ja; j <= jb; ++j)
-        add_crossing(j - band_first, locate_crossing(e, j), e.dir);
+    if (!options_.exact_only && e.fast) {
+      if (classify_rows(edge_index, ja, jb, band_first)) return;
+      // Too flat for one classification over the band: one per row, each of which
+      // leaves at most two partial tiles unless the error bound is wide (huge
+      // coordinates); such a row is located exactly.
+      for (int j = ja; j <= jb; ++j) {
+        if (!classify_rows(edge_index, j, j, band_first)) {
+          add_crossing(j - band_first, locate_crossing(e, j), e.dir);
+        }
+      }
       return;
     }
-    // The crossing's ceiling is smallest on one extreme row and largest on the other.
-    const int j_min = e.dx > 0 ? ja : jb, j_max = e.dx > 0 ? jb : ja;
-    const std::int64_t c_min = locate_crossing(e, j_min);
-    const std::int64_t c_max = ja == jb ? c_min : locate_crossing(e, j_max);
-    // Tiles left of `first_partial` reject every pixel of these rows, tiles from
-    // `first_accepted` on accept every pixel.
-    const std::int64_t first_partial = (c_min - x_begin_) / kTileWidth;
-    const std::int64_t first_accepted = (c_max - x_begin_ + kTileWidth - 1) / kTileWidth;
-    if (first_accepted - first_partial <= kMaxEdgeTiles) {
-      const auto r0 = std::int16_t(ja - band_first), r1 = std::int16_t(jb - band_first);
-      const auto d8 = std::int8_t(e.dir);
-      for (std::int64_t t = first_partial; t < first_accepted; ++t)
-        ops_.push_back({t, 0, edge_index, r0, r1, d8, OpKind::edge_tile});
-      if (first_accepted < tile_count_)
-        ops_.push_back({first_accepted, 0, 0, r0, r1, d8, OpKind::step});
-      return;
-    }
-    for (int j = ja; j <= jb; ++j) {
-      const std::int64_t c = j == j_min ? c_min : j == j_max ? c_max : locate_crossing(e, j);
-      add_crossing(j - band_first, c, e.dir);
-    }
+    // The exact reference path, and edges whose rounded values are unusable: each
+    // crossing located by binary search with the exact predicate.
+    for (int j = ja; j <= jb; ++j)
+      add_crossing(j - band_first, locate_crossing(e, j), e.dir);
   }
 
   void scan_band(int band_first, int band_last) {
@@ -348,10 +386,8 @@ class HalfSpaceScanner {
         return;
       case OpKind::fill: {
         const std::size_t r = std::size_t(op.r0);
-        std::int32_t* px = &pixels_[(r * window_tiles_ + t) * kTileWidth];
-        const auto from = int((op.column - x_begin_) % kTileWidth);
-        for (int k = from; k < kTileWidth; ++k)
-          px[k] += op.dir;
+        const auto from = std::size_t((op.column - x_begin_) % kTileWidth);
+        pixels_[(r * window_tiles_ + t) * kTileWidth + from] += op.dir;
         partial_[r * window_tiles_ + t] = 1;
         return;
       }
@@ -361,11 +397,43 @@ class HalfSpaceScanner {
     }
   }
 
+  // How many of the tile row's rounded edge-function values t1[k] - t2 are >= 0, and
+  // whether any is within `threshold` of zero (then only the exact predicate can tell).
+  static int count_at_or_left(const std::array<double, kTileWidth>& t1, double t2, double threshold,
+                              bool& unsure) {
+#if defined(__SSE2__)
+    const __m128d row = _mm_set1_pd(t2), bound = _mm_set1_pd(threshold);
+    const __m128d zero = _mm_setzero_pd();
+    const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
+    unsigned at_or_left = 0;
+    __m128d near = _mm_setzero_pd();
+    for (int k = 0; k < kTileWidth; k += 2) {
+      const __m128d det = _mm_sub_pd(_mm_load_pd(&t1[std::size_t(k)]), row);
+      at_or_left |= unsigned(_mm_movemask_pd(_mm_cmpge_pd(det, zero))) << k;
+      near = _mm_or_pd(near, _mm_cmple_pd(_mm_and_pd(det, magnitude), bound));
+    }
+    unsure = _mm_movemask_pd(near) != 0;
+    // The values grow with k, so the set bits are the high ones.
+    return kTileWidth - std::countr_zero(at_or_left | (1u << kTileWidth));
+#else
+    int count = 0;
+    for (std::size_t k = 0; k < kTileWidth; ++k) {
+      const double det = t1[k] - t2;
+      count += det >= 0;
+      unsure |= std::fabs(det) <= threshold;
+    }
+    return count;
+#endif
+  }
+
   // The edge function at every pixel of the tile, rows r0..r1: the stencil update.
+  // E grows with i, and so does its rounded value (rounding is monotone), so the pixels
+  // of a tile row with E >= 0 are always its last `count` ones: the row's update is one
+  // step of the pixel counts, at column kTileWidth - count.
   void evaluate_tile(const Edge& e, const Op& op, std::size_t t, int band_first) {
     const std::int64_t i0 = x_begin_ + op.tile * kTileWidth;
     // t1 depends on the column only, t2 on the row only.
-    std::array<double, kTileWidth> t1;
+    alignas(16) std::array<double, kTileWidth> t1;
     for (int k = 0; k < kTileWidth; ++k)
       t1[std::size_t(k)] = (double(i0 + k) - e.xl) * e.dy;
     const int j0 = band_first + op.r0, j1 = band_first + op.r1;
@@ -373,26 +441,31 @@ class HalfSpaceScanner {
     const double m1 = std::max(std::fabs(t1.front()), std::fabs(t1.back()));
     const double m2 = std::max(std::fabs(t2_first), std::fabs(t2_last));
     const double threshold = kErrorBound * (m1 + m2) * (1 + 0x1p-40) + kAbsoluteSlack;
-    const std::int32_t dir = op.dir;
+    // Local copies: the stores below may alias the members as far as the compiler knows.
+    std::int32_t* const pixels = pixels_.data();
+    std::uint8_t* const partial = partial_.data();
+    const std::size_t stride = window_tiles_;
     for (int r = op.r0; r <= op.r1; ++r) {
       const int j = band_first + r;
       const double t2 = (double(j) - e.yl) * e.dx;
-      std::int32_t* px = &pixels_[(std::size_t(r) * window_tiles_ + t) * kTileWidth];
-      bool unsure = false;
-      for (int k = 0; k < kTileWidth; ++k) {
-        const double det = t1[std::size_t(k)] - t2;
-        px[k] += det >= 0 ? dir : 0;
-        unsure |= std::fabs(det) <= threshold;
-      }
-      if (unsure) [[unlikely]] {
-        for (int k = 0; k < kTileWidth; ++k) {
-          const double det = t1[std::size_t(k)] - t2;
-          if (std::fabs(det) > threshold) continue;
-          const int fast = det >= 0, exact = exact_at_or_left(e, i0 + k, j);
-          px[k] += (exact - fast) * dir;
+      int count = 0;
+      if (t1.front() - t2 > threshold) {
+        count = kTileWidth;  // the smallest value is surely >= 0: the whole tile row
+      } else if (t1.back() - t2 >= -threshold) {
+        bool unsure = false;
+        count = count_at_or_left(t1, t2, threshold, unsure);
+        if (unsure) [[unlikely]] {
+          count = 0;
+          for (int k = 0; k < kTileWidth; ++k) {
+            const double det = t1[std::size_t(k)] - t2;
+            count += std::fabs(det) > threshold ? det >= 0 : exact_at_or_left(e, i0 + k, j);
+          }
         }
       }
-      partial_[std::size_t(r) * window_tiles_ + t] = 1;
+      if (count == 0) continue;
+      const std::size_t cell = std::size_t(r) * stride + t;
+      pixels[cell * kTileWidth + std::size_t(kTileWidth - count)] += op.dir;
+      partial[cell] = 1;
     }
     if (stats_) stats_->crossings += std::uint64_t(kTileWidth) * std::uint64_t(op.r1 - op.r0 + 1);
   }
@@ -401,8 +474,8 @@ class HalfSpaceScanner {
     return options_.rule == FillRule::nonzero ? winding != 0 : (winding & 1) != 0;
   }
 
-  // The fill rule over the window, row by row: the running count of steps plus, in
-  // partial tiles, each pixel's own count. Clears the buffers behind it.
+  // The fill rule over the window, row by row: the running count of the tile steps plus,
+  // in partial tiles, the column steps inside the tile. Clears the buffers behind it.
   template <bool kNonzero>
   void cover(int rows, std::int64_t window_begin, std::int64_t window_end) {
     const auto tiles = std::size_t(window_end - window_begin);
@@ -420,8 +493,9 @@ class HalfSpaceScanner {
         partial_[row + t] = 0;
         std::int32_t* px = &pixels_[(row + t) * kTileWidth];
         unsigned mask = 0;
+        std::int32_t w = running;
         for (int k = 0; k < kTileWidth; ++k) {
-          const std::int32_t w = running + px[k];
+          w += px[k];
           mask |= unsigned(kNonzero ? w != 0 : (w & 1) != 0) << k;
           px[k] = 0;
         }
@@ -453,7 +527,9 @@ class HalfSpaceScanner {
     spans.push_back({band_first_row(r), int(x0), int(x1)});
   }
 
-  int band_first_row(int r) const { return current_band_first_ + r; }
+  int band_first_row(int r) const {
+    return current_band_first_ + r;
+  }
 
   std::int64_t x_begin_, x_end_;
   int y_begin_, y_end_;
@@ -461,10 +537,12 @@ class HalfSpaceScanner {
   PolygonOptions options_;
   ScanStats* stats_;
   std::vector<Edge> edges_;
+  std::vector<std::uint32_t> order_;   // edge indices by first row
   std::vector<std::uint32_t> active_;  // edges whose rows meet the current band
   std::vector<Op> ops_;
   std::vector<std::int32_t> carry_;  // per row: the count left of the current window
-  // Band buffers, kBandRows x window_tiles_ tiles: steps, partial flags, pixel counts.
+  // Band buffers, kBandRows x window_tiles_ tiles: steps at tile starts, partial flags, and
+  // in partial tiles steps at single columns that hold for the rest of the tile only.
   std::size_t window_tiles_ = 0;
   std::vector<std::int32_t> delta_;
   std::vector<std::uint8_t> partial_;
