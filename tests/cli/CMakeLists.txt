@@ -1,5 +1,5 @@
 # The CLI tests run the built program; its path comes in as a compile definition.
-rastrum_test(cli_tests SOURCES cli_test.cpp LIBS rastrum::io)
+rastrum_test(cli_tests SOURCES cli_test.cpp LIBS rastrum::io rastrum::scene)
 target_compile_definitions(cli_tests PRIVATE RASTRUM_CLI_PATH="$<TARGET_FILE:rastrum_cli>")
 add_dependencies(cli_tests rastrum_cli)
 rastrum_test(clip_cli_tests SOURCES clip_cli_test.cpp LIBS rastrum::geometry)

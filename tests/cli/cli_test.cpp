@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rastrum/io/png.hpp"
+#include "rastrum/scene/showcase.hpp"
 
 namespace {
 
@@ -170,8 +171,8 @@ TEST_F(Cli, ShowcaseWhenNoSceneIsGiven) {
   const Outcome r = run("render");
   EXPECT_EQ(r.status, 0) << r.err;
   const rastrum::Image image = decode(read_text(path("showcase.png")));
-  EXPECT_EQ(image.width(), 1024);
-  EXPECT_EQ(image.height(), 768);
+  EXPECT_EQ(image.width(), rastrum::scene::kShowcaseWidth);
+  EXPECT_EQ(image.height(), rastrum::scene::kShowcaseHeight);
   EXPECT_EQ(run("render -o poster.png").status, 0);
   EXPECT_EQ(read_text(path("poster.png")), read_text(path("showcase.png")));
 }
