@@ -169,7 +169,12 @@ class Scanner {
   void run(Sink&& sink) {
     build_edge_table();
     for (int j = y_begin_; j < y_end_; ++j) {
-      if (active_.empty() && next_edge_ == order_.size()) break;
+      if (active_.empty()) {
+        if (next_edge_ == order_.size()) break;
+        // Nothing is active: go straight to the next edge's first scanline, so rows
+        // without edges cost nothing however tall the clip rectangle is.
+        j = std::max(j, edges_[order_[next_edge_]].j_first);
+      }
       restore_order();
       incoming_.clear();
       while (next_edge_ < order_.size() && edges_[order_[next_edge_]].j_first == j) {
@@ -187,16 +192,34 @@ class Scanner {
 
  private:
   void build_edge_table() {
-    // The edge table: edges bucketed by their first scanline (a counting sort).
-    const int rows = y_end_ - y_begin_;
+    // The edge table: edges bucketed by their first scanline, by a counting sort over the
+    // rows the edges start in, or by a comparison sort when those rows are many more than
+    // the edges (a tall clip rectangle with a few far-apart edges).
+    order_.resize(edges_.size());
+    int first_row = y_end_, last_row = y_begin_;
+    for (const Edge& e : edges_) {
+      first_row = std::min(first_row, e.j_first);
+      last_row = std::max(last_row, e.j_first);
+    }
+    if (edges_.empty()) return;
+    const std::int64_t span = std::int64_t(last_row) - first_row + 1;
+    if (span > 4 * std::int64_t(edges_.size()) + 4096) {
+      for (std::uint32_t k = 0; k < edges_.size(); ++k)
+        order_[k] = k;
+      std::stable_sort(order_.begin(), order_.end(), [this](std::uint32_t a, std::uint32_t b) {
+        return edges_[a].j_first < edges_[b].j_first;
+      });
+      return;
+    }
+    const int rows = int(span);
+    const int base = first_row;
     std::vector<std::uint32_t> start(std::size_t(rows) + 1, 0);
     for (const Edge& e : edges_)
-      ++start[std::size_t(e.j_first - y_begin_) + 1];
+      ++start[std::size_t(e.j_first - base) + 1];
     for (int r = 0; r < rows; ++r)
       start[r + 1] += start[r];
-    order_.resize(edges_.size());
     for (std::uint32_t k = 0; k < edges_.size(); ++k) {
-      order_[start[std::size_t(edges_[k].j_first - y_begin_)]++] = k;
+      order_[start[std::size_t(edges_[k].j_first - base)]++] = k;
     }
   }
 

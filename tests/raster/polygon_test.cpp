@@ -323,3 +323,30 @@ TEST(Polygon, FillMatchesSpansAndBlends) {
 
 }  // namespace
 }  // namespace rastrum::raster
+
+namespace rastrum::raster {
+namespace {
+
+// A clip rectangle as tall as the limit costs nothing for rows without edges: two small
+// triangles a billion rows apart scan at once, with the same spans as small clips give.
+TEST(PolygonScan, TallClipRectanglesCostOnlyTheRowsWithEdges) {
+  const std::vector<Point2d> low = {{0, -1e9}, {8, -1e9}, {0, -1e9 + 8}};
+  const std::vector<Point2d> high = {{0, 1e9}, {8, 1e9}, {0, 1e9 + 8}};
+  const Contour contours[] = {low, high};
+  const std::int64_t limit = (std::int64_t(1) << 30) - 1;
+  for (PolygonAlgorithm algorithm : {PolygonAlgorithm::scanline, PolygonAlgorithm::half_space}) {
+    PolygonOptions options;
+    options.algorithm = algorithm;
+    std::vector<Span> spans;
+    ASSERT_TRUE(
+        scan_polygon(contours, PixelRect{-limit, -limit, limit, limit}, options, [&](Span s) {
+          spans.push_back(s);
+        }).ok());
+    ASSERT_EQ(spans.size(), 16u);
+    EXPECT_EQ(spans[0], (Span{-1000000000, 0, 8}));
+    EXPECT_EQ(spans[8], (Span{1000000000, 0, 8}));
+  }
+}
+
+}  // namespace
+}  // namespace rastrum::raster
