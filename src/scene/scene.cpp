@@ -278,6 +278,16 @@ Status draw_tree(Image& image, const Shape& root, const std::string& prefix) {
 
 }  // namespace
 
+bool operator==(const ClipShape& a, const ClipShape& b) {
+  return a.xmin == b.xmin && a.ymin == b.ymin && a.xmax == b.xmax && a.ymax == b.ymax &&
+         a.line_algorithm == b.line_algorithm && a.polygon_algorithm == b.polygon_algorithm &&
+         a.shapes == b.shapes;
+}
+
+bool operator==(const GroupShape& a, const GroupShape& b) {
+  return a.transform == b.transform && a.shapes == b.shapes;
+}
+
 Status draw_shape(Image& image, const Shape& shape) {
   return draw_tree(image, shape, "");
 }

@@ -1,8 +1,11 @@
 // libFuzzer target for the scene loader: any bytes must give a scene or an error message,
 // never a crash, a sanitizer report or a hang. Scenes with small canvases are rendered too,
-// so the renderer sees whatever the loader lets through.
+// so the renderer sees whatever the loader lets through; it may refuse what only drawing
+// can tell (a seed outside the canvas, an end point a transform moves out of range), with
+// one line that names the shape.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "rastrum/scene/scene.hpp"
@@ -20,7 +23,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto& canvas = scene->canvas;
   if (canvas.width <= 256 && canvas.height <= 256) {
     auto image = rastrum::scene::render_scene(*scene);
-    if (!image) __builtin_trap();  // a validated scene always renders
+    if (!image) {
+      const std::string& message = image.error().message;
+      if (message.rfind("shapes[", 0) != 0 || message.find('\n') != std::string::npos)
+        __builtin_trap();
+    }
   }
   return 0;
 }

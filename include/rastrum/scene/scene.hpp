@@ -118,7 +118,8 @@ struct ClipShape {
   raster::LineClipper line_algorithm = raster::LineClipper::cohen_sutherland;
   PolygonClipAlgorithm polygon_algorithm = PolygonClipAlgorithm::sutherland_hodgman;
   std::vector<Shape> shapes;
-  friend bool operator==(const ClipShape&, const ClipShape&) = default;
+  // Defined where Shape is complete (comparing shapes needs GroupShape too).
+  friend bool operator==(const ClipShape&, const ClipShape&);
 };
 
 // "type": "group": its shapes under the transform, the OPs composed in list order (the
@@ -126,7 +127,7 @@ struct ClipShape {
 struct GroupShape {
   Mat3 transform = Mat3::identity();
   std::vector<Shape> shapes;
-  friend bool operator==(const GroupShape&, const GroupShape&) = default;
+  friend bool operator==(const GroupShape&, const GroupShape&);
 };
 
 struct Scene {

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang and runs each for a bounded time on a copy of
+# its seed corpus. Usage: scripts/fuzz.sh SECONDS_PER_TARGET JOBS
+# Skipped with a message where clang++ is missing.
+set -euo pipefail
+seconds=${1:-30}
+jobs=${2:-2}
+if ! command -v clang++ >/dev/null; then
+  echo "fuzz: clang++ not found, skipped"
+  exit 0
+fi
+
+# target, seed corpus, dictionary (or -), maximum input length
+targets=(
+  "scene tests/fuzz/corpus tests/fuzz/scene.dict 4096"
+  "wkt tests/fuzz/corpus-wkt tests/fuzz/wkt.dict 4096"
+  "clip tests/fuzz/corpus-clip - 2048"
+)
+
+CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DRASTRUM_FUZZ=ON \
+  -DRASTRUM_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" >/dev/null
+names=()
+for t in "${targets[@]}"; do
+  read -r name _ _ _ <<<"$t"
+  names+=("rastrum_fuzz_$name")
+done
+cmake --build build-fuzz -j "$jobs" --target "${names[@]}"
+
+for t in "${targets[@]}"; do
+  read -r name corpus dict max_len <<<"$t"
+  work=build-fuzz/corpus-$name
+  rm -rf "$work" && mkdir -p "$work" && cp "$corpus"/* "$work"/
+  args=(-max_total_time="$seconds" -rss_limit_mb=2048 -max_len="$max_len")
+  [ "$dict" != - ] && args+=(-dict="$dict")
+  log=build-fuzz/fuzz-$name.log
+  if ! "build-fuzz/bin/rastrum_fuzz_$name" "${args[@]}" "$work" 2>"$log"; then
+    tail -50 "$log"
+    echo "fuzz: rastrum_fuzz_$name failed (log: $log)" >&2
+    exit 1
+  fi
+  echo "fuzz $name: $(tail -1 "$log")"
+done
