@@ -1,4 +1,5 @@
-// Fuzz target for the polygon clippers: any bytes become a subject and a window; clipping
+// Fuzz target for the polygon clippers (Weiler-Atherton, and Sutherland-Hodgman when the
+// window is one polygon): any bytes become a subject and a window; clipping
 // must not crash or hang and must give either a clear error or a valid result (rings of 3
 // or more finite vertices, shells counter-clockwise, holes clockwise, origins for every
 // edge; on grid inputs also every ring simple and no more area than either input).
@@ -84,6 +85,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       target.back().holes.push_back(std::move(ring));
     } else {
       target.push_back({std::move(ring), {}});
+    }
+  }
+  // Sutherland-Hodgman takes any subject (self-intersecting too) and a convex window: a
+  // clear error, or rings of 3 or more finite vertices with an origin for every edge.
+  if (polygons[1].size() == 1) {
+    ClipOrigins sh_origins;
+    auto sh = clip_sutherland_hodgman(polygons[0], polygons[1][0].shell, &sh_origins);
+    if (!sh.ok()) {
+      require(!sh.error().message.empty());
+    } else {
+      require(sh_origins.size() == sh->size());
+      for (std::size_t p = 0; p < sh->size(); ++p) {
+        const Polygon& poly = (*sh)[p];
+        require(sh_origins[p].size() == poly.holes.size() + 1);
+        // (No orientation check: a self-intersecting or spiky ring's area may be zero.)
+        for (std::size_t r = 0; r <= poly.holes.size(); ++r) {
+          const Ring& ring = r == 0 ? poly.shell : poly.holes[r - 1];
+          require(ring.size() >= 3 && sh_origins[p][r].size() == ring.size());
+          for (const Point2d q : ring)
+            require(std::isfinite(q.x) && std::isfinite(q.y));
+        }
+      }
     }
   }
   ClipOrigins origins;
