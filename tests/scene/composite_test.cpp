@@ -246,6 +246,43 @@ TEST(SceneGroup, OperationsApplyInListOrder) {
   EXPECT_EQ(image.at(2, 1), kBlack);
 }
 
+// Each OP of the format, read from JSON, moves points where its definition says.
+TEST(SceneGroup, EveryOperationMovesPointsAsDefined) {
+  struct Case {
+    const char* op;
+    Point2d in, out;
+  };
+  const Case cases[] = {
+      {R"({"translate": [2, -3]})", {1, 1}, {3, -2}},
+      {R"({"rotate": {"degrees": 90, "about": [1, 1]}})", {2, 1}, {1, 2}},
+      {R"({"rotate": {"degrees": 30}})", {1, 0}, {0.8660254037844386, 0.5}},
+      {R"({"scale": {"factor": 3, "about": [1, 1]}})", {2, 2}, {4, 4}},
+      {R"({"scale": {"factor": [2, 0.5]}})", {3, 4}, {6, 2}},
+      // Along (1, 1) by 3: the component along the diagonal triples, the other stays.
+      {R"({"scale_along": {"vector": [1, 1], "factor": 3}})", {1, 0}, {2, 1}},
+      {R"({"shear": {"vector": [1, 0], "factor": 2, "about": [0, 1]}})", {1, 3}, {5, 3}},
+      // Left of (0, 1) is negative x: a point at x = 2 lies at distance -2.
+      {R"({"shear": {"vector": [0, 1], "factor": 1}})", {2, 0}, {2, -2}},
+      {R"({"reflect": {"through": [[0, 1], [1, 1]]}})", {3, 4}, {3, -2}},
+      {R"({"reflect": {"through": [[0, 0], [1, 1]]}})", {3, 4}, {4, 3}},
+      {R"({"matrix": [1, 2, 3, 4, 5, 6]})", {1, 1}, {6, 15}},
+      {R"({"map": {"from": [[0, 0], [1, 0], [0, 1]], "to": [[1, 1], [3, 1], [1, 4]]}})",
+       {1, 1},
+       {3, 4}},
+  };
+  for (const Case& c : cases) {
+    auto parsed = parse_scene(std::string(R"({"canvas": {"width": 4, "height": 4}, "shapes": [
+        {"type": "group", "transform": [)") +
+                                  c.op + R"(], "shapes": []}]})",
+                              "scene.json");
+    ASSERT_TRUE(parsed.ok()) << c.op << ": " << parsed.error().message;
+    const Mat3& m = std::get<GroupShape>(parsed->shapes[0]).transform;
+    const Point2d p = m.apply(c.in);
+    EXPECT_NEAR(p.x, c.out.x, 1e-12) << c.op;
+    EXPECT_NEAR(p.y, c.out.y, 1e-12) << c.op;
+  }
+}
+
 TEST(SceneGroup, NestedGroupsComposeInnerFirst) {
   // Inner: scale by 2 about the origin; outer: translate by (1, 1). (1, 2) -> (2, 4) -> (3, 5).
   auto parsed = parse_scene(R"({"canvas": {"width": 8, "height": 8}, "shapes": [
