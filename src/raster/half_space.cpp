@@ -96,14 +96,24 @@ struct Op {
 
 class HalfSpaceScanner {
  public:
-  HalfSpaceScanner(PixelRect clip, const PolygonOptions& options, ScanStats* stats)
-      : x_begin_(clip.xmin),
-        x_end_(clip.xmax + 1),
-        y_begin_(int(clip.ymin)),
-        y_end_(int(clip.ymax) + 1),
-        tile_count_((x_end_ - x_begin_ + kTileWidth - 1) / kTileWidth),
-        options_(options),
-        stats_(stats) {}
+  // Starts a new polygon. The buffers keep their capacity from earlier polygons (many
+  // small polygons, such as a mesh's triangles, would otherwise pay an allocation each);
+  // the band buffers are zero between uses, so only the lists are cleared.
+  void reset(PixelRect clip, const PolygonOptions& options, ScanStats* stats) {
+    x_begin_ = clip.xmin;
+    x_end_ = clip.xmax + 1;
+    y_begin_ = int(clip.ymin);
+    y_end_ = int(clip.ymax) + 1;
+    tile_count_ = (x_end_ - x_begin_ + kTileWidth - 1) / kTileWidth;
+    options_ = options;
+    stats_ = stats;
+    edges_.clear();
+    order_.clear();
+    active_.clear();
+    ops_.clear();
+    for (std::vector<Span>& spans : row_spans_)
+      spans.clear();
+  }
 
   void add_piece(const EdgePiece& piece) {
     if (piece.from.y == piece.to.y) return;  // horizontal edges take no part
@@ -175,7 +185,8 @@ class HalfSpaceScanner {
       });
       return;
     }
-    std::vector<std::uint32_t> start(std::size_t(rows) + 1, 0);
+    std::vector<std::uint32_t>& start = row_starts_;
+    start.assign(std::size_t(rows) + 1, 0);
     for (const Edge& e : edges_)
       ++start[std::size_t(e.j_first - lowest) + 1];
     for (std::size_t r = 0; r + 1 < start.size(); ++r)
@@ -531,14 +542,15 @@ class HalfSpaceScanner {
     return current_band_first_ + r;
   }
 
-  std::int64_t x_begin_, x_end_;
-  int y_begin_, y_end_;
-  std::int64_t tile_count_;
+  std::int64_t x_begin_ = 0, x_end_ = 0;
+  int y_begin_ = 0, y_end_ = 0;
+  std::int64_t tile_count_ = 0;
   PolygonOptions options_;
-  ScanStats* stats_;
+  ScanStats* stats_ = nullptr;
   std::vector<Edge> edges_;
-  std::vector<std::uint32_t> order_;   // edge indices by first row
-  std::vector<std::uint32_t> active_;  // edges whose rows meet the current band
+  std::vector<std::uint32_t> order_;       // edge indices by first row
+  std::vector<std::uint32_t> row_starts_;  // the counting sort's buckets
+  std::vector<std::uint32_t> active_;      // edges whose rows meet the current band
   std::vector<Op> ops_;
   std::vector<std::int32_t> carry_;  // per row: the count left of the current window
   // Band buffers, kBandRows x window_tiles_ tiles: steps at tile starts, partial flags, and
@@ -556,7 +568,9 @@ class HalfSpaceScanner {
 void scan_half_space(std::span<const EdgePiece> pieces, PixelRect clip,
                      const PolygonOptions& options, const std::function<void(Span)>& emit,
                      ScanStats* stats) {
-  HalfSpaceScanner scanner(clip, options, stats);
+  // One scanner per thread, reused: its buffers are scratch, so output does not depend on it.
+  thread_local HalfSpaceScanner scanner;
+  scanner.reset(clip, options, stats);
   for (const EdgePiece& piece : pieces)
     scanner.add_piece(piece);
   scanner.run(emit);

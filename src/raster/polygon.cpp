@@ -427,7 +427,10 @@ Status scan(const PolygonInput& input, PixelRect clip, const PolygonOptions& opt
   if (Status s = check_clip(clip); !s) return s;
   if (clip.empty()) return {};
   if (options.algorithm == PolygonAlgorithm::half_space) {
-    std::vector<EdgePiece> pieces(input.pieces.begin(), input.pieces.end());
+    // Reused per thread: small polygons (a mesh's triangles) would otherwise pay an
+    // allocation each.
+    thread_local std::vector<EdgePiece> pieces;
+    pieces.assign(input.pieces.begin(), input.pieces.end());
     for (Contour c : input.contours)
       for (std::size_t k = 0; k < c.size(); ++k)
         pieces.push_back({c[k], c[(k + 1) % c.size()], c[k], c[(k + 1) % c.size()]});
