@@ -264,8 +264,8 @@ long double wide_signed_area(const Ring& ring) {
 }
 
 // A finished ring as the clipper returns it: repeated points removed, none when fewer than
-// 3 points remain or all lie on one line, turned to the wanted orientation; `edges` gets the origin of
-// each edge.
+// 3 points remain or all lie on one line, turned to the wanted orientation; `edges` gets the origin
+// of each edge.
 Ring finish_ring(std::vector<StreamVertex> stream, bool counter_clockwise,
                  std::vector<EdgeOrigin>& edges) {
   // A repeated point ends a zero-length edge: drop it, and its incoming origin with it.
