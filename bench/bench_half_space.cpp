@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cairo_drawing.hpp"
 #include "harness.hpp"
 #include "rastrum/core/image.hpp"
 #include "rastrum/raster/polygon.hpp"
@@ -198,68 +199,10 @@ class RastrumTriangles : public Drawing {
 };
 
 // ---------------------------------------------------------------------------------------
-// cairo: ARGB32 image surface, CAIRO_ANTIALIAS_NONE.
+// cairo: the shared target (cairo_drawing.hpp).
 
 #ifdef RASTRUM_HAVE_CAIRO
-class CairoSurface : public Drawing {
- public:
-  CairoSurface()
-      : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kSide, kSide)),
-        cr_(cairo_create(surface_)) {
-    cairo_set_antialias(cr_, CAIRO_ANTIALIAS_NONE);
-  }
-  ~CairoSurface() override {
-    cairo_destroy(cr_);
-    cairo_surface_destroy(surface_);
-  }
-  CairoSurface(const CairoSurface&) = delete;
-  CairoSurface& operator=(const CairoSurface&) = delete;
-
-  std::uint64_t coverage() const override {
-    cairo_surface_flush(surface_);
-    const unsigned char* data = cairo_image_surface_get_data(surface_);
-    const int stride = cairo_image_surface_get_stride(surface_);
-    std::uint64_t n = 0;
-    for (int y = 0; y < kSide; ++y) {
-      const auto* row = reinterpret_cast<const std::uint32_t*>(data + std::ptrdiff_t(y) * stride);
-      for (int x = 0; x < kSide; ++x)
-        n += (row[x] & 0xffffffu) != 0;
-    }
-    return n;
-  }
-  std::string check() const override {
-    if (cairo_status(cr_) != CAIRO_STATUS_SUCCESS) {
-      return std::string("cairo: ") + cairo_status_to_string(cairo_status(cr_));
-    }
-    return {};
-  }
-
- protected:
-  void clear() {
-    cairo_set_source_rgb(cr_, 0, 0, 0);
-    cairo_paint(cr_);
-  }
-  cairo_surface_t* surface_;
-  cairo_t* cr_;
-};
-
-class CairoStar : public CairoSurface {
- public:
-  CairoStar() { cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_EVEN_ODD); }
-  void run() override {
-    clear();
-    const std::vector<Pt>& p = w4();
-    cairo_set_source_rgb(cr_, 1, 1, 1);
-    cairo_move_to(cr_, p[0].x, p[0].y);
-    for (std::size_t k = 1; k < p.size(); ++k)
-      cairo_line_to(cr_, p[k].x, p[k].y);
-    cairo_close_path(cr_);
-    cairo_fill(cr_);
-    cairo_surface_flush(surface_);
-  }
-};
-
-class CairoTriangles : public CairoSurface {
+class CairoTriangles : public CairoDrawing {
  public:
   CairoTriangles() { cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_WINDING); }
   void run() override {
@@ -285,7 +228,7 @@ void register_half_space_cases() {
   add_case(w4hs_workload(), "scanline",
            [] { return std::make_unique<RastrumStar>(rr::PolygonAlgorithm::scanline); });
 #ifdef RASTRUM_HAVE_CAIRO
-  add_case(w4hs_workload(), "cairo", [] { return std::make_unique<CairoStar>(); });
+  add_case(w4hs_workload(), "cairo", [] { return std::make_unique<CairoW4Polygon>(); });
 #endif
   add_case(w1hs_workload(), "rastrum",
            [] { return std::make_unique<RastrumTriangles>(rr::PolygonAlgorithm::half_space); });

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cairo_drawing.hpp"
 #include "harness.hpp"
 #include "rastrum/core/image.hpp"
 #include "rastrum/raster/line.hpp"
@@ -304,53 +305,9 @@ class OpenCvPolygon : public Drawing {
 #endif
 
 // ---------------------------------------------------------------------------------------
-// cairo: ARGB32 image surface, CAIRO_ANTIALIAS_NONE.
+// cairo: the shared target (cairo_drawing.hpp).
 
 #ifdef RASTRUM_HAVE_CAIRO
-class CairoDrawing : public Drawing {
- public:
-  CairoDrawing()
-      : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kSide, kSide)),
-        cr_(cairo_create(surface_)) {
-    cairo_set_antialias(cr_, CAIRO_ANTIALIAS_NONE);
-  }
-  ~CairoDrawing() override {
-    cairo_destroy(cr_);
-    cairo_surface_destroy(surface_);
-  }
-  CairoDrawing(const CairoDrawing&) = delete;
-  CairoDrawing& operator=(const CairoDrawing&) = delete;
-
-  std::uint64_t coverage() const override {
-    cairo_surface_flush(surface_);
-    const unsigned char* data = cairo_image_surface_get_data(surface_);
-    const int stride = cairo_image_surface_get_stride(surface_);
-    std::uint64_t n = 0;
-    for (int y = 0; y < kSide; ++y) {
-      for (int x = 0; x < kSide; ++x) {
-        std::uint32_t px;
-        std::memcpy(&px, data + std::ptrdiff_t(y) * stride + 4 * x, 4);
-        n += (px & 0xffffffu) != 0;
-      }
-    }
-    return n;
-  }
-  std::string check() const override {
-    if (cairo_status(cr_) != CAIRO_STATUS_SUCCESS) {
-      return std::string("cairo: ") + cairo_status_to_string(cairo_status(cr_));
-    }
-    return {};
-  }
-
- protected:
-  void clear() {
-    cairo_set_source_rgb(cr_, 0, 0, 0);
-    cairo_paint(cr_);
-  }
-  cairo_surface_t* surface_;
-  cairo_t* cr_;
-};
-
 class CairoLines : public CairoDrawing {
  public:
   CairoLines() {
@@ -376,21 +333,6 @@ class CairoLines : public CairoDrawing {
   std::vector<std::array<double, 3>> color_;
 };
 
-class CairoPolygon : public CairoDrawing {
- public:
-  CairoPolygon() { cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_EVEN_ODD); }
-  void run() override {
-    clear();
-    const std::vector<Pt>& p = w4();
-    cairo_set_source_rgb(cr_, 1, 1, 1);
-    cairo_move_to(cr_, p[0].x, p[0].y);
-    for (std::size_t k = 1; k < p.size(); ++k)
-      cairo_line_to(cr_, p[k].x, p[k].y);
-    cairo_close_path(cr_);
-    cairo_fill(cr_);
-    cairo_surface_flush(surface_);
-  }
-};
 #endif
 
 template <class T>
@@ -416,7 +358,7 @@ void register_raster_cases() {
   note_anchor("opencv: NOT BUILT (OpenCV imgproc not found or switched off at configure time)");
 #endif
 #ifdef RASTRUM_HAVE_CAIRO
-  add_case(w4_workload(), "cairo", make<CairoPolygon>);
+  add_case(w4_workload(), "cairo", make<CairoW4Polygon>);
   note_anchor(std::string("cairo: cairo ") + cairo_version_string() +
               " (ARGB32 image surface, CAIRO_ANTIALIAS_NONE)");
 #else
