@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_runner.hpp"
 #include "rastrum/io/png.hpp"
 #include "rastrum/scene/showcase.hpp"
 
@@ -20,75 +21,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBinary = RASTRUM_CLI_PATH;
+using namespace rastrum_cli_test;
 
 constexpr const char* kScene = R"({"canvas": {"width": 8, "height": 4, "background": "#000000"},
   "shapes": [{"type": "line", "from": [0, 0], "to": [7, 0], "color": "#ff0000"}]})";
 constexpr const char* kBadScene = R"({"canvas": {"width": 8, "height": 4},
   "shapes": [{"type": "line", "from": [0, 0], "to": [7, 0], "colour": "#ff0000"}]})";
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s)
-    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-// Each test gets a fresh working directory; commands run inside it.
-class Cli : public ::testing::Test {
+class Cli : public rastrum_cli_test::CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rastrum-cli-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs `rastrum ARGS` in the test directory; `redirect` is appended to the command line
-  // (e.g. "< scene.json").
   Outcome run(const std::string& args, const std::string& redirect = "") {
-    const std::string cmd = "cd " + shell_quote(dir_.string()) + " && " + shell_quote(kBinary) +
-                            " " + args + " " + redirect + " >" +
-                            shell_quote((dir_ / ".stdout").string()) + " 2>" +
-                            shell_quote((dir_ / ".stderr").string());
-    const int raw = std::system(cmd.c_str());
-    Outcome r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = read_text(dir_ / ".stdout");
-    r.err = read_text(dir_ / ".stderr");
-    fs::remove(dir_ / ".stdout");
-    fs::remove(dir_ / ".stderr");
-    return r;
+    return run_program(args, redirect);
   }
-
-  fs::path path(const std::string& name) const { return dir_ / name; }
-
-  // The files in the test directory (to check that nothing, not even a temporary, is left).
-  std::vector<std::string> files() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_))
-      names.push_back(e.path().filename());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
-  fs::path dir_;
 };
 
 std::size_t count_lines(const std::string& s) {

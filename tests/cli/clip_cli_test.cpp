@@ -1,69 +1,24 @@
 // `rastrum clip` as a user runs it: WKT in and out, @FILE and '-' arguments, exit statuses
 // and one-line messages naming the option at fault.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
+#include "cli/cli_runner.hpp"
 #include "rastrum/geometry/clip_polygon.hpp"
 #include "rastrum/geometry/wkt.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
+using namespace rastrum_cli_test;
 
-const std::string kBinary = RASTRUM_CLI_PATH;
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s)
-    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-class ClipCli : public ::testing::Test {
+class ClipCli : public CliTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("rastrum-clip-cli-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
+  // Runs `rastrum clip ARGS`.
   Outcome run(const std::string& args, const std::string& redirect = "") {
-    const std::string cmd = "cd " + shell_quote(dir_.string()) + " && " + shell_quote(kBinary) +
-                            " clip " + args + " " + redirect + " >" +
-                            shell_quote((dir_ / ".stdout").string()) + " 2>" +
-                            shell_quote((dir_ / ".stderr").string());
-    const int raw = std::system(cmd.c_str());
-    Outcome r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = read_text(dir_ / ".stdout");
-    r.err = read_text(dir_ / ".stderr");
-    return r;
+    return run_program("clip " + args, redirect);
   }
-  void write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-  }
-
-  fs::path dir_;
+  void write(const std::string& name, const std::string& text) { write_text(path(name), text); }
 };
 
 constexpr const char* kSquare = "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0))";

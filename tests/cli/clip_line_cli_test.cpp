@@ -1,54 +1,27 @@
 // rastrum clip-line as a user runs it: output format, direction, rejection, the two
 // algorithms, and one-line errors with exit status 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
+
+#include "cli/cli_runner.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-const std::string kBinary = RASTRUM_CLI_PATH;
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using namespace rastrum_cli_test;
 
 // Runs `rastrum clip-line ARGS` (ARGS are passed through the shell unquoted: tests use
 // only plain words).
-Outcome clip_line(const std::string& args) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("rastrum-clip-line-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string cmd = "'" + kBinary + "' clip-line " + args + " >'" + (dir / "out").string() +
-                          "' 2>'" + (dir / "err").string() + "'";
-  const int raw = std::system(cmd.c_str());
-  Outcome r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = read_text(dir / "out");
-  r.err = read_text(dir / "err");
-  fs::remove_all(dir);
-  return r;
-}
+class ClipLineCli : public CliTest {
+ protected:
+  Outcome clip_line(const std::string& args) { return run_program("clip-line " + args); }
+};
 
 bool one_line(const std::string& s) {
   return !s.empty() && s.find('\n') == s.size() - 1;
 }
 
-TEST(ClipLineCli, PrintsTheVisiblePartInTheSegmentsDirection) {
+TEST_F(ClipLineCli, PrintsTheVisiblePartInTheSegmentsDirection) {
   for (const char* algorithm : {"cohen-sutherland", "liang-barsky"}) {
     const std::string a = std::string("--algorithm ") + algorithm + " ";
     Outcome r = clip_line(a + "--window 0,0,10,10 -5,5,15,5");
@@ -69,13 +42,13 @@ TEST(ClipLineCli, PrintsTheVisiblePartInTheSegmentsDirection) {
   }
 }
 
-TEST(ClipLineCli, DefaultsToCohenSutherland) {
+TEST_F(ClipLineCli, DefaultsToCohenSutherland) {
   const Outcome r = clip_line("--window 0,0,10,10 -2,14,5,5");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.out, clip_line("--algorithm cohen-sutherland --window 0,0,10,10 -2,14,5,5").out);
 }
 
-TEST(ClipLineCli, InvalidInputIsOneLineAndStatusTwo) {
+TEST_F(ClipLineCli, InvalidInputIsOneLineAndStatusTwo) {
   for (const char* args :
        {"--window 0,0,10,10 nan,0,1,1", "--window 0,0,10,10 inf,0,1,1", "--window 0,0,10,10 1,2,3",
         "--window 0,0,10,10 1,2,3,4,5", "--window 0,0,10,10 1,2,x,4", "--window 0,0,10 1,2,3,4",
@@ -89,7 +62,7 @@ TEST(ClipLineCli, InvalidInputIsOneLineAndStatusTwo) {
   }
 }
 
-TEST(ClipLineCli, Help) {
+TEST_F(ClipLineCli, Help) {
   const Outcome r = clip_line("--help");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("liang-barsky"), std::string::npos);
