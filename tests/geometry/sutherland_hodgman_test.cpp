@@ -19,21 +19,12 @@
 #include "rastrum/geometry/clip_polygon.hpp"
 #include "rastrum/geometry/wkt.hpp"
 
+#include "geometry/splitmix.hpp"
+
 namespace rastrum::geometry {
 namespace {
 
-struct Rng {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double unit() { return double(next() >> 11) * 0x1p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-  std::size_t below(std::size_t n) { return std::size_t(next() % n); }
-};
+using test_support::Rng;
 
 // Andrew's monotone chain with the exact orientation test: counter-clockwise, no
 // collinear vertices.

@@ -12,28 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "geometry/splitmix.hpp"
+
 namespace rastrum::geometry {
 namespace {
 
-// splitmix64: a seeded generator whose sequence is the same everywhere.
-struct Rng {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double unit() { return double(next() >> 11) * 0x1p-53; }
-  std::uint64_t below(std::uint64_t n) { return next() % n; }
-  // Any finite double, from every binade: random bit patterns, non-finite ones redrawn.
-  double any_finite() {
-    for (;;) {
-      const double d = std::bit_cast<double>(next());
-      if (std::isfinite(d)) return d;
-    }
-  }
-};
+using test_support::Rng;
 
 Ring ring_of(Rng& rng, bool wild) {
   Ring ring;
