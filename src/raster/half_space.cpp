@@ -46,6 +46,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "raster/edge_rows_p.hpp"
 #include "raster/half_space_p.hpp"
 #include "rastrum/core/predicates.hpp"
 
@@ -116,24 +117,17 @@ class HalfSpaceScanner {
   }
 
   void add_piece(const EdgePiece& piece) {
-    if (piece.from.y == piece.to.y) return;  // horizontal edges take no part
+    detail::PieceRows rows;
+    if (!detail::piece_rows(piece, y_begin_, y_end_, rows)) return;
     Edge e{};
-    e.dir = piece.from.y < piece.to.y ? 1 : -1;
-    Point2d a = piece.line_from, b = piece.line_to;
-    if (b.y < a.y) std::swap(a, b);
-    e.xl = a.x, e.yl = a.y, e.xh = b.x, e.yh = b.y;
+    e.dir = rows.dir;
+    e.xl = rows.lower.x, e.yl = rows.lower.y, e.xh = rows.upper.x, e.yh = rows.upper.y;
     e.dx = e.xh - e.xl;
     e.dy = e.yh - e.yl;
     e.inverse_slope = e.dx / e.dy;
     e.fast = std::max({std::fabs(e.xl), std::fabs(e.xh), std::fabs(e.yl), std::fabs(e.yh)}) <=
              kFastRange;
-    // Rows j with ylo <= j < yhi of the piece, inside the clip.
-    const double ylo = std::min(piece.from.y, piece.to.y);
-    const double yhi = std::max(piece.from.y, piece.to.y);
-    if (ylo >= double(y_end_) || yhi <= double(y_begin_)) return;
-    e.j_first = ylo <= double(y_begin_) ? y_begin_ : int(std::ceil(ylo));
-    e.j_last = (yhi > double(y_end_) ? y_end_ : int(std::ceil(yhi))) - 1;
-    if (e.j_first > e.j_last) return;
+    e.j_first = rows.j_first, e.j_last = rows.j_last;
     edges_.push_back(e);
   }
 

@@ -37,6 +37,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "raster/edge_rows_p.hpp"
 #include "raster/half_space_p.hpp"
 #include "rastrum/core/predicates.hpp"
 #include "rastrum/raster/polygon.hpp"
@@ -96,11 +97,6 @@ struct Crossing {
   int up;  // 1 for an upward edge, 0 for a downward one
 };
 
-int ceil_small(double v) {  // v within int range
-  int t = int(v);
-  return t + (v > double(t));
-}
-
 // Is X(j) <= i for edge e?
 bool crossing_at_or_left_of(const Edge& e, int i, int j, ScanStats* stats) {
   bool rational = false;
@@ -146,20 +142,12 @@ class Scanner {
   }
 
   void add_piece(const EdgePiece& piece) {
-    if (piece.from.y == piece.to.y) return;  // horizontal edges take no part
+    detail::PieceRows rows;
+    if (!detail::piece_rows(piece, y_begin_, y_end_, rows)) return;
     Edge e{};
-    e.dir = piece.from.y < piece.to.y ? 1 : -1;
-    // Crossings come from the supporting segment, the rows from the piece.
-    Point2d a = piece.line_from, b = piece.line_to;
-    if (b.y < a.y) std::swap(a, b);
-    e.xl = a.x, e.yl = a.y, e.xh = b.x, e.yh = b.y;
-    const double ylo = std::min(piece.from.y, piece.to.y);
-    const double yhi = std::max(piece.from.y, piece.to.y);
-    // Scanlines j with ylo <= j < yhi, inside [y_begin_, y_end_).
-    if (ylo >= double(y_end_) || yhi <= double(y_begin_)) return;
-    e.j_first = ylo <= double(y_begin_) ? y_begin_ : ceil_small(ylo);
-    e.j_last = (yhi > double(y_end_) ? y_end_ : ceil_small(yhi)) - 1;
-    if (e.j_first > e.j_last) return;
+    e.dir = rows.dir;
+    e.xl = rows.lower.x, e.yl = rows.lower.y, e.xh = rows.upper.x, e.yh = rows.upper.y;
+    e.j_first = rows.j_first, e.j_last = rows.j_last;
     edges_.push_back(e);
     x_min_ = std::min({x_min_, e.xl, e.xh});
     x_max_ = std::max({x_max_, e.xl, e.xh});
