@@ -1,0 +1,1 @@
+rastrum_module(halftone SOURCES dither.cpp blue_noise.cpp error_diffusion.cpp DEPS rastrum_core)

@@ -1,0 +1,2 @@
+rastrum_test(halftone_tests SOURCES dither_test.cpp error_diffusion_test.cpp blue_noise_test.cpp
+  LIBS rastrum::halftone)
