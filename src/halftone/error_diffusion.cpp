@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "halftone/halftone_p.hpp"
@@ -131,6 +132,51 @@ Status error_diffuse(Image& image, const DiffusionKernel& kernel, const Diffusio
     }
   }
   return {};
+}
+
+Status diffused_halftone(Image& image, int n, CellOrder order, const DiffusionKernel& kernel,
+                         std::uint64_t seed) {
+  // Up to n = 15 the block level k survives the trip through 8 bits: level_value(k, n^2 + 1)
+  // is within 1/2 of k * 255 / n^2, which moves k by at most n^2 / 510 < 1/2.
+  if (n < 1 || n > 15) {
+    return make_error("diffused halftone cell size must be in 1..15, got " + std::to_string(n));
+  }
+  if (order != CellOrder::random) {
+    // Reject a bad cell before the image is touched.
+    if (auto cell = halftone_cell(n, order); !cell) return cell.error();
+  }
+  const int bw = (image.width() + n - 1) / n, bh = (image.height() + n - 1) / n;
+  auto blocks = Image::create(bw, bh);
+  if (!blocks) return blocks.error();
+  for (int by = 0; by < bh; ++by) {
+    for (int bx = 0; bx < bw; ++bx) {
+      const int x0 = bx * n, y0 = by * n;
+      const int w = std::min(n, image.width() - x0), h = std::min(n, image.height() - y0);
+      std::array<long, 3> sum{};
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          Rgba8 p = image.at(x0 + x, y0 + y);
+          for (int c = 0; c < 3; ++c)
+            sum[std::size_t(c)] += detail::channel(p, c);
+        }
+      }
+      const long pixels = long(w) * h;
+      Rgba8& b = blocks->at(bx, by);
+      for (int c = 0; c < 3; ++c) {
+        detail::channel(b, c) = std::uint8_t((2 * sum[std::size_t(c)] + pixels) / (2 * pixels));
+      }
+    }
+  }
+  if (Status s = error_diffuse(*blocks, kernel, {n * n + 1, false, false}); !s) return s;
+  // Every block becomes flat at its chosen level; halftoning then draws that level's pattern.
+  for (int j = 0; j < image.height(); ++j) {
+    for (int i = 0; i < image.width(); ++i) {
+      const Rgba8 b = blocks->at(i / n, j / n);
+      Rgba8& p = image.at(i, j);
+      p = {b.r, b.g, b.b, p.a};
+    }
+  }
+  return halftone(image, n, order, seed);
 }
 
 }  // namespace rastrum::halftone

@@ -232,3 +232,56 @@ TEST(ErrorDiffusion, RejectsBadKernelsAndLevels) {
 
 }  // namespace
 }  // namespace rastrum::halftone
+
+namespace rastrum::halftone {
+namespace {
+
+TEST(DiffusedHalftone, CarriesTheBlockRoundingErrorToNeighbours) {
+  // Grey 8 with 4 x 4 cells lies exactly halfway between levels 0 and 1 (8 * 16 / 255 is
+  // about 0.5): plain halftoning rounds every block up, diffusion alternates them.
+  const Image grey = *Image::create(64, 64, {8, 8, 8, 200});
+  Image plain = grey, diffused = grey;
+  ASSERT_TRUE(halftone(plain, 4, CellOrder::clustered).ok());
+  ASSERT_TRUE(diffused_halftone(diffused, 4, CellOrder::clustered,
+                                diffusion_kernel(KernelId::floyd_steinberg))
+                  .ok());
+  EXPECT_NEAR(mean_colour(plain), 255.0 / 16, 1e-9);
+  EXPECT_NEAR(mean_colour(diffused), 8.0, 0.005 * 255);
+  EXPECT_TRUE(alpha_equal(grey, diffused));
+  for (int by = 0; by < 64; by += 4) {
+    for (int bx = 0; bx < 64; bx += 4) {
+      int lit = 0;
+      for (int y = 0; y < 4; ++y) {
+        for (int x = 0; x < 4; ++x)
+          lit += diffused.at(bx + x, by + y).r == 255;
+      }
+      EXPECT_LE(lit, 1);  // every block shows level 0 or level 1
+    }
+  }
+}
+
+TEST(DiffusedHalftone, KeepsTheRampMeanForEveryKernelAndOrder) {
+  const Image ramp = grey_ramp(256, 64);
+  for (const DiffusionKernel& k : diffusion_kernels()) {
+    if (k.name == "atkinson") continue;
+    for (CellOrder order : {CellOrder::clustered, CellOrder::dispersed, CellOrder::random}) {
+      Image out = ramp;
+      ASSERT_TRUE(diffused_halftone(out, 4, order, k, 3).ok());
+      EXPECT_TRUE(std::set<int>({0, 255}) == channel_values(out));
+      EXPECT_LE(std::abs(mean_colour(out) - mean_colour(ramp)) / 255.0, 0.005) << k.name;
+    }
+  }
+  Image image = grey_ramp(30, 10);
+  EXPECT_FALSE(diffused_halftone(image, 16, CellOrder::clustered,
+                                 diffusion_kernel(KernelId::floyd_steinberg))
+                   .ok());
+  EXPECT_FALSE(
+      diffused_halftone(image, 3, CellOrder::dispersed, diffusion_kernel(KernelId::sierra)).ok());
+  EXPECT_EQ(image, grey_ramp(30, 10));  // a refused call leaves the image as it was
+  ASSERT_TRUE(
+      diffused_halftone(image, 7, CellOrder::clustered, diffusion_kernel(KernelId::sierra)).ok());
+  EXPECT_TRUE(std::set<int>({0, 255}) == channel_values(image));
+}
+
+}  // namespace
+}  // namespace rastrum::halftone

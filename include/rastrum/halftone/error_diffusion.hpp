@@ -8,6 +8,7 @@
 
 #include "rastrum/core/image.hpp"
 #include "rastrum/core/result.hpp"
+#include "rastrum/halftone/dither.hpp"
 
 namespace rastrum::halftone {
 
@@ -42,5 +43,12 @@ struct DiffusionOptions {
 // the image's edges is lost. Alpha is left unchanged.
 Status error_diffuse(Image& image, const DiffusionKernel& kernel,
                      const DiffusionOptions& options = {});
+
+// Halftoning with error diffusion between blocks: each n x n block (1 <= n <= 15) is one
+// pixel with n^2 + 1 levels; the block means are error-diffused with `kernel` at that
+// resolution and each block then shows the pattern of its chosen level. The rounding error
+// of one block's pattern is carried to its unvisited neighbours instead of being lost.
+Status diffused_halftone(Image& image, int n, CellOrder order, const DiffusionKernel& kernel,
+                         std::uint64_t seed = 1);
 
 }  // namespace rastrum::halftone
