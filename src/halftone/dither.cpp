@@ -117,11 +117,11 @@ Status random_dither(Image& image, std::uint64_t seed, int levels) {
   for (int j = 0; j < image.height(); ++j) {
     auto row = image.row(j);
     for (int i = 0; i < image.width(); ++i) {
-      const std::uint64_t pixel_hash =
-          mix64(seed_hash ^ ((std::uint64_t(std::uint32_t(j)) << 32) | std::uint32_t(i)));
+      // One threshold (24 bits of a hash of the pixel's position) for all three channels,
+      // so greys stay grey, as with a threshold map.
+      const std::uint64_t t =
+          mix64(seed_hash ^ ((std::uint64_t(std::uint32_t(j)) << 32) | std::uint32_t(i))) >> 40;
       for (int c = 0; c < 3; ++c) {
-        // 24 independent bits per channel out of one 64-bit hash plus the channel.
-        const std::uint64_t t = mix64(pixel_hash + std::uint64_t(c)) >> 40;
         std::uint8_t& v = channel(row[std::size_t(i)], c);
         const LevelSplit s = split(v, levels);
         v = level_value(s.base + (above(s.rem, t, kThresholdCount) ? 1 : 0), levels);

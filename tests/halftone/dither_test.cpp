@@ -137,6 +137,8 @@ TEST(RandomDither, DeterministicUnbiasedAndSeedDependent) {
   EXPECT_TRUE(subset(channel_values(a), allowed_levels(2)));
   // 49152 Bernoulli draws per channel: the standard deviation of the mean is below 0.6.
   EXPECT_NEAR(mean_colour(a), mean_colour(input), 3.0);
+  for (Rgba8 p : a.pixels())
+    ASSERT_TRUE(p.r == p.g && p.g == p.b);  // greys stay grey
   Image multi = input;
   ASSERT_TRUE(random_dither(multi, 5, 4).ok());
   EXPECT_TRUE(subset(channel_values(multi), allowed_levels(4)));

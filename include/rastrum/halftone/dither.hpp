@@ -46,8 +46,8 @@ Result<ThresholdMap> blue_noise_mask(int size, std::uint64_t seed = 1);
 // surrounding levels exceeds the tiled threshold. The map must be a valid permutation.
 Status ordered_dither(Image& image, const ThresholdMap& map, int levels = 2);
 
-// Dithering against independent uniform thresholds, one per pixel and channel, drawn from
-// a hash of (seed, i, j, channel): deterministic and independent of visiting order.
+// Dithering against independent uniform thresholds, one per pixel shared by its three
+// channels, drawn from a hash of (seed, i, j): deterministic, independent of visiting order.
 Status random_dither(Image& image, std::uint64_t seed, int levels = 2);
 
 // How the pixels of a halftone cell are switched on as the level rises.
