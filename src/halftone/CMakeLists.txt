@@ -1,1 +1,2 @@
-rastrum_module(halftone SOURCES dither.cpp blue_noise.cpp error_diffusion.cpp DEPS rastrum_core)
+rastrum_module(halftone SOURCES dither.cpp blue_noise.cpp error_diffusion.cpp
+  DEPS rastrum_core rastrum_color)

@@ -1,4 +1,5 @@
 #include "rastrum/halftone/error_diffusion.hpp"
+#include "rastrum/color/models.hpp"
 
 #include <algorithm>
 #include <array>
@@ -76,7 +77,7 @@ Status error_diffuse(Image& image, const DiffusionKernel& kernel, const Diffusio
   std::array<float, 256> tone{};
   for (int v = 0; v < 256; ++v) {
     const double e = v / 255.0;
-    tone[std::size_t(v)] = float(options.linear_light ? detail::srgb_to_linear(e) : e);
+    tone[std::size_t(v)] = float(options.linear_light ? color::srgb_decode(e) : e);
   }
   std::vector<std::uint8_t> level_code(static_cast<std::size_t>(levels));
   std::vector<float> level_tone(static_cast<std::size_t>(levels));

@@ -30,9 +30,4 @@ inline std::uint8_t& channel(Rgba8& p, int c) {
   return c == 0 ? p.r : (c == 1 ? p.g : p.b);
 }
 
-// The sRGB transfer function (IEC 61966-2-1), encoded 0..1 to linear 0..1.
-inline double srgb_to_linear(double v) {
-  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-}
-
 }  // namespace rastrum::halftone::detail

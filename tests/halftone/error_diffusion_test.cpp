@@ -25,11 +25,16 @@ std::set<int> allowed_levels(int levels) {
   return out;
 }
 
+// The sRGB transfer function (IEC 61966-2-1), written out here as the test's own oracle.
+double srgb_to_linear(double v) {
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
 double mean_linear(const Image& image) {
   double sum = 0;
   for (Rgba8 p : image.pixels()) {
     for (int v : {p.r, p.g, p.b})
-      sum += detail::srgb_to_linear(v / 255.0);
+      sum += srgb_to_linear(v / 255.0);
   }
   return sum / (3.0 * double(image.pixels().size()));
 }
