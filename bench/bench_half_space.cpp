@@ -20,6 +20,7 @@
 #include "harness.hpp"
 #include "rastrum/core/image.hpp"
 #include "rastrum/raster/polygon.hpp"
+#include "rastrum_target.hpp"
 #include "workloads.hpp"
 
 #ifdef RASTRUM_HAVE_CAIRO
@@ -46,22 +47,6 @@ const std::vector<Pt>& w4() {
 const std::vector<Triangle>& w1() {
   static const std::vector<Triangle> v = w1_triangles();
   return v;
-}
-
-rastrum::Image make_image() {
-  auto img = rastrum::Image::create(kSide, kSide);
-  if (!img) {
-    std::fprintf(stderr, "rastrum_bench: %s\n", img.error().message.c_str());
-    std::abort();
-  }
-  return std::move(img).value();
-}
-
-std::uint64_t count_set(const rastrum::Image& img) {
-  std::uint64_t n = 0;
-  for (rastrum::Rgba8 p : img.pixels())
-    n += (p.r | p.g | p.b) != 0;
-  return n;
 }
 
 const Workload& w4hs_workload() {

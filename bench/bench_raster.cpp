@@ -21,6 +21,7 @@
 #include "rastrum/core/image.hpp"
 #include "rastrum/raster/line.hpp"
 #include "rastrum/raster/polygon.hpp"
+#include "rastrum_target.hpp"
 #include "workloads.hpp"
 
 #ifdef RASTRUM_HAVE_OPENCV
@@ -133,22 +134,6 @@ const Workload& w4_workload() {
 
 // ---------------------------------------------------------------------------------------
 // rastrum
-
-rastrum::Image make_image() {
-  auto img = rastrum::Image::create(kSide, kSide);
-  if (!img) {
-    std::fprintf(stderr, "rastrum_bench: %s\n", img.error().message.c_str());
-    std::abort();
-  }
-  return std::move(img).value();
-}
-
-std::uint64_t count_set(const rastrum::Image& img) {
-  std::uint64_t n = 0;
-  for (rastrum::Rgba8 p : img.pixels())
-    n += (p.r | p.g | p.b) != 0;
-  return n;
-}
 
 class RastrumLines : public Drawing {
  public:

@@ -8,22 +8,13 @@
 #include <limits>
 
 #include "rastrum/color/models.hpp"
+#include "support/splitmix.hpp"
 
 namespace {
 
 using namespace rastrum::color;
 
-// splitmix64: a small seeded generator, the same stream on every platform.
-struct SplitMix {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double unit() { return double(next() >> 11) * 0x1.0p-53; }
-};
+using SplitMix = rastrum::test_support::Rng;
 
 void expect_near3(const Triple& got, const Triple& want, double tolerance) {
   for (int i = 0; i < 3; ++i)

@@ -19,7 +19,7 @@
 #include "rastrum/geometry/clip_polygon.hpp"
 #include "rastrum/geometry/wkt.hpp"
 
-#include "geometry/splitmix.hpp"
+#include "support/splitmix.hpp"
 
 namespace rastrum::geometry {
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/splitmix.hpp"
+#include "support/splitmix.hpp"
 
 namespace rastrum::geometry {
 namespace {

@@ -12,18 +12,13 @@
 namespace rastrum::halftone {
 namespace {
 
+using testing::allowed_levels;
+
 using testing::alpha_equal;
 using testing::channel_values;
 using testing::colour_field;
 using testing::grey_ramp;
 using testing::mean_colour;
-
-std::set<int> allowed_levels(int levels) {
-  std::set<int> out;
-  for (int k = 0; k < levels; ++k)
-    out.insert(int(std::lround(k * 255.0 / (levels - 1))));
-  return out;
-}
 
 bool subset(const std::set<int>& a, const std::set<int>& b) {
   return std::includes(b.begin(), b.end(), a.begin(), a.end());

@@ -12,18 +12,13 @@
 namespace rastrum::halftone {
 namespace {
 
+using testing::allowed_levels;
+
 using testing::alpha_equal;
 using testing::channel_values;
 using testing::colour_field;
 using testing::grey_ramp;
 using testing::mean_colour;
-
-std::set<int> allowed_levels(int levels) {
-  std::set<int> out;
-  for (int k = 0; k < levels; ++k)
-    out.insert(level_value(k, levels));
-  return out;
-}
 
 // The sRGB transfer function (IEC 61966-2-1), written out here as the test's own oracle.
 double srgb_to_linear(double v) {

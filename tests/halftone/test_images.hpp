@@ -9,6 +9,14 @@
 
 namespace rastrum::halftone::testing {
 
+// The output values of `levels` levels, round(k * 255 / (levels - 1)), from the closed form.
+inline std::set<int> allowed_levels(int levels) {
+  std::set<int> out;
+  for (int k = 0; k < levels; ++k)
+    out.insert(int(std::lround(k * 255.0 / (levels - 1))));
+  return out;
+}
+
 // width x height, column i grey value round(i * 255 / (width - 1)), alpha varying by row.
 inline Image grey_ramp(int width, int height) {
   Image image = *Image::create(width, height);

@@ -1,5 +1,5 @@
 // splitmix64: a small seeded generator whose sequence is the same on every platform, for
-// the geometry tests' random inputs.
+// tests' random inputs.
 #pragma once
 
 #include <bit>
@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace rastrum::geometry::test_support {
+namespace rastrum::test_support {
 
 struct Rng {
   std::uint64_t state;
@@ -30,4 +30,4 @@ struct Rng {
   }
 };
 
-}  // namespace rastrum::geometry::test_support
+}  // namespace rastrum::test_support
