@@ -13,7 +13,9 @@ packages=(
   # test oracle for polygon clipping (GEOS) and a benchmark anchor (GEOS, Clipper)
   libgeos-dev libpolyclipping-dev
   # benchmarks and the libraries they compare against
-  libbenchmark-dev libopencv-imgproc-dev libcairo2-dev
+  libbenchmark-dev libopencv-imgproc-dev libcairo2-dev liblcms2-dev
+  # halftone quality and end-to-end dithering figures are measured beside ImageMagick
+  imagemagick
 )
 
 missing=()
