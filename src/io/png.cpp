@@ -2,6 +2,7 @@
 
 #include <spng.h>
 
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -23,25 +24,134 @@ Error spng_failure(const char* what, int code) {
   return make_error(std::string("PNG ") + what + ": " + spng_strerror(code));
 }
 
-}  // namespace
+// CRC-32 of the PNG specification (ISO 3309 polynomial, reflected).
+std::uint32_t crc32_of(std::span<const std::uint8_t> data) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k)
+        c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xffffffffu;
+  for (std::uint8_t b : data)
+    c = table[(c ^ b) & 0xffu] ^ (c >> 8);
+  return c ^ 0xffffffffu;
+}
 
-Result<std::vector<std::uint8_t>> encode_png(const Image& image) {
+// libspng reads the header fields without waiting for their CRC; a header is only valid
+// once the whole IHDR chunk (signature 8, length and type 8, fields 13, CRC 4) is there.
+constexpr std::size_t kHeaderBytes = 33;
+
+Status check_header_crc(std::span<const std::uint8_t> bytes) {
+  if (bytes.size() < kHeaderBytes) return make_error("PNG header: the file ends inside IHDR");
+  const std::uint32_t stored = std::uint32_t(bytes[29]) << 24 | std::uint32_t(bytes[30]) << 16 |
+                               std::uint32_t(bytes[31]) << 8 | bytes[32];
+  if (crc32_of(bytes.subspan(12, 17)) != stored) return make_error("PNG header: IHDR CRC mismatch");
+  return {};
+}
+
+// A decoder reading `bytes`, with CRC checking and the size limits set, and the header read
+// and validated.
+struct Decoder {
+  SpngPtr ctx;
+  spng_ihdr ihdr{};
+};
+
+Result<Decoder> open_decoder(std::span<const std::uint8_t> bytes) {
+  Decoder d{SpngPtr(spng_ctx_new(0)), {}};
+  if (!d.ctx) return make_error("PNG decoder: out of memory");
+  spng_set_crc_action(d.ctx.get(), SPNG_CRC_ERROR, SPNG_CRC_ERROR);
+  // The size limit applies while the header is read, before any image memory exists.
+  spng_set_image_limits(d.ctx.get(), kMaxImageSide, kMaxImageSide);
+  spng_set_chunk_limits(d.ctx.get(), 1u << 24, 1u << 26);
+  if (int rc = spng_set_png_buffer(d.ctx.get(), bytes.data(), bytes.size()))
+    return spng_failure("read", rc);
+  if (int rc = spng_get_ihdr(d.ctx.get(), &d.ihdr)) return spng_failure("header", rc);
+  if (Status s = check_header_crc(bytes); !s) return s.error();
+  return d;
+}
+
+// Reads the chunks after the image data up to IEND and checks that the file holds a whole
+// IEND chunk, so that a file cut short anywhere is an error, not only one cut inside its
+// pixels (libspng stops reading where the image data ends).
+Status read_to_end(spng_ctx* ctx, std::span<const std::uint8_t> bytes) {
+  if (int rc = spng_decode_chunks(ctx)) return spng_failure("decode", rc);
+  std::size_t at = 8;
+  while (bytes.size() - at >= 12) {
+    const std::size_t length = std::size_t(bytes[at]) << 24 | std::size_t(bytes[at + 1]) << 16 |
+                               std::size_t(bytes[at + 2]) << 8 | bytes[at + 3];
+    if (std::memcmp(bytes.data() + at + 4, "IEND", 4) == 0) return {};
+    if (length > bytes.size() - at - 12) break;
+    at += 12 + length;
+  }
+  return make_error("PNG: the file ends before its IEND chunk");
+}
+
+PngColorType color_type_of(int spng_color_type) {
+  switch (spng_color_type) {
+    case SPNG_COLOR_TYPE_GRAYSCALE:
+      return PngColorType::gray;
+    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA:
+      return PngColorType::gray_alpha;
+    case SPNG_COLOR_TYPE_TRUECOLOR:
+      return PngColorType::rgb;
+    case SPNG_COLOR_TYPE_INDEXED:
+      return PngColorType::indexed;
+    default:
+      return PngColorType::rgba;  // libspng has validated the header: truecolour with alpha
+  }
+}
+
+Status apply_options(spng_ctx* ctx, const PngEncodeOptions& options, bool packed_or_indexed) {
+  if (options.compression_level < 0 || options.compression_level > 9) {
+    return make_error("PNG compression level must be in 0..9, got " +
+                      std::to_string(options.compression_level));
+  }
+  if (int rc = spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, options.compression_level))
+    return spng_failure("options", rc);
+  const bool unfiltered = options.filter == PngFilter::none ||
+                          (options.filter == PngFilter::automatic && packed_or_indexed);
+  const int choice = unfiltered ? SPNG_DISABLE_FILTERING : SPNG_FILTER_CHOICE_ALL;
+  if (int rc = spng_set_option(ctx, SPNG_FILTER_CHOICE, choice)) return spng_failure("options", rc);
+  return {};
+}
+
+// Encodes an image whose file rows `fill_row(file_row, buffer)` writes, top row first, in the
+// layout of the header's colour type and bit depth.
+template <class FillRow>
+Result<std::vector<std::uint8_t>> encode_rows(spng_ihdr ihdr, const spng_plte* plte,
+                                              const spng_trns* trns,
+                                              const PngEncodeOptions* options, FillRow fill_row) {
   SpngPtr ctx(spng_ctx_new(SPNG_CTX_ENCODER));
   if (!ctx) return make_error("PNG encoder: out of memory");
   spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
-  spng_ihdr ihdr{};
-  ihdr.width = std::uint32_t(image.width());
-  ihdr.height = std::uint32_t(image.height());
-  ihdr.bit_depth = 8;
-  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+  if (options) {
+    const bool packed_or_indexed = ihdr.bit_depth < 8 || ihdr.color_type == SPNG_COLOR_TYPE_INDEXED;
+    if (Status s = apply_options(ctx.get(), *options, packed_or_indexed); !s) return s.error();
+  }
   if (int rc = spng_set_ihdr(ctx.get(), &ihdr)) return spng_failure("header", rc);
-
+  if (plte) {
+    spng_plte copy = *plte;  // libspng takes a non-const pointer
+    if (int rc = spng_set_plte(ctx.get(), &copy)) return spng_failure("palette", rc);
+  }
+  if (trns) {
+    spng_trns copy = *trns;
+    if (int rc = spng_set_trns(ctx.get(), &copy)) return spng_failure("transparency", rc);
+  }
   if (int rc = spng_encode_image(ctx.get(), nullptr, 0, SPNG_FMT_PNG,
                                  SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE))
     return spng_failure("encode", rc);
-  const std::size_t row_bytes = std::size_t(image.width()) * 4;
-  for (int j = image.height() - 1; j >= 0; --j) {  // top row of the file first
-    int rc = spng_encode_row(ctx.get(), image.row(j).data(), row_bytes);
+  const int channels = ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA ? 4 : 1;
+  const std::size_t row_bytes =
+      (std::size_t(ihdr.width) * std::size_t(channels) * ihdr.bit_depth + 7) / 8;
+  std::vector<std::uint8_t> row(row_bytes);
+  for (std::uint32_t y = 0; y < ihdr.height; ++y) {
+    const std::uint8_t* data = fill_row(int(y), row.data());
+    int rc = spng_encode_row(ctx.get(), data, row_bytes);
     if (rc != 0 && rc != SPNG_EOI) return spng_failure("encode", rc);
   }
   std::size_t size = 0;
@@ -54,28 +164,241 @@ Result<std::vector<std::uint8_t>> encode_png(const Image& image) {
   return bytes;
 }
 
-Result<Image> decode_png(std::span<const std::uint8_t> bytes) {
-  SpngPtr ctx(spng_ctx_new(0));
-  if (!ctx) return make_error("PNG decoder: out of memory");
-  spng_set_crc_action(ctx.get(), SPNG_CRC_ERROR, SPNG_CRC_ERROR);
-  spng_set_image_limits(ctx.get(), kMaxImageSide, kMaxImageSide);
-  spng_set_chunk_limits(ctx.get(), 1u << 24, 1u << 26);
-  if (int rc = spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size()))
-    return spng_failure("read", rc);
+// Packs one row of values below 2^depth, most significant bits first as PNG stores them.
+void pack_row(std::span<const std::uint8_t> values, int depth, std::uint8_t* out) {
+  if (depth == 8) {
+    std::memcpy(out, values.data(), values.size());
+    return;
+  }
+  const int per_byte = 8 / depth;
+  const std::size_t n = values.size();
+  for (std::size_t start = 0, k = 0; start < n; start += std::size_t(per_byte), ++k) {
+    unsigned byte = 0;
+    for (int s = 0; s < per_byte; ++s) {
+      const std::size_t i = start + std::size_t(s);
+      const unsigned v = i < n ? values[i] : 0u;
+      byte |= v << (8 - depth * (s + 1));
+    }
+    out[k] = std::uint8_t(byte);
+  }
+}
+
+Result<std::vector<std::uint8_t>> encode_rgba(const Image& image, const PngEncodeOptions* options) {
   spng_ihdr ihdr{};
-  if (int rc = spng_get_ihdr(ctx.get(), &ihdr)) return spng_failure("header", rc);
-  auto image = Image::create(int(ihdr.width), int(ihdr.height));
+  ihdr.width = std::uint32_t(image.width());
+  ihdr.height = std::uint32_t(image.height());
+  ihdr.bit_depth = 8;
+  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+  const int h = image.height();
+  return encode_rows(ihdr, nullptr, nullptr, options, [&](int y, std::uint8_t*) {
+    // The top row of the file first.
+    return reinterpret_cast<const std::uint8_t*>(image.row(h - 1 - y).data());
+  });
+}
+
+// The encoder of a one-channel image, the values already checked to be below 2^depth.
+Result<std::vector<std::uint8_t>> encode_one_channel(const GrayImage& values, int color_type,
+                                                     int depth, const spng_plte* plte,
+                                                     const spng_trns* trns,
+                                                     const PngEncodeOptions& options) {
+  spng_ihdr ihdr{};
+  ihdr.width = std::uint32_t(values.width());
+  ihdr.height = std::uint32_t(values.height());
+  ihdr.bit_depth = std::uint8_t(depth);
+  ihdr.color_type = std::uint8_t(color_type);
+  const int h = values.height();
+  const int levels_div = (1 << depth) - 1;
+  const bool grey = color_type == SPNG_COLOR_TYPE_GRAYSCALE && depth < 8;
+  std::vector<std::uint8_t> samples(grey ? std::size_t(values.width()) : 0);
+  return encode_rows(ihdr, plte, trns, &options, [&](int y, std::uint8_t* buffer) {
+    std::span<const std::uint8_t> row = values.row(h - 1 - y);
+    if (depth == 8) return row.data();
+    if (grey) {
+      // Grey levels back to samples: v = s * 255 / (2^d - 1) exactly, so s = v / step.
+      const int step = 255 / levels_div;
+      for (std::size_t i = 0; i < row.size(); ++i)
+        samples[i] = std::uint8_t(row[i] / step);
+      row = samples;
+    }
+    pack_row(row, depth, buffer);
+    return static_cast<const std::uint8_t*>(buffer);
+  });
+}
+
+}  // namespace
+
+const char* png_color_type_name(PngColorType type) {
+  switch (type) {
+    case PngColorType::gray:
+      return "gray";
+    case PngColorType::gray_alpha:
+      return "gray-alpha";
+    case PngColorType::rgb:
+      return "rgb";
+    case PngColorType::rgba:
+      return "rgba";
+    case PngColorType::indexed:
+      return "indexed";
+  }
+  return "unknown";
+}
+
+Result<PngInfo> read_png_info(std::span<const std::uint8_t> bytes) {
+  auto decoder = open_decoder(bytes);
+  if (!decoder) return decoder.error();
+  const spng_ihdr& ihdr = decoder->ihdr;
+  PngInfo info;
+  info.width = int(ihdr.width);
+  info.height = int(ihdr.height);
+  info.color_type = color_type_of(ihdr.color_type);
+  info.bit_depth = ihdr.bit_depth;
+  return info;
+}
+
+Result<std::vector<std::uint8_t>> encode_png(const Image& image) {
+  // No options set: the bytes libspng's defaults give, as this function always wrote.
+  return encode_rgba(image, nullptr);
+}
+
+Result<std::vector<std::uint8_t>> encode_png(const Image& image, const PngEncodeOptions& options) {
+  return encode_rgba(image, &options);
+}
+
+Result<std::vector<std::uint8_t>> encode_png_gray(const GrayImage& image, int bit_depth) {
+  return encode_png_gray(image, bit_depth, PngEncodeOptions{});
+}
+
+Result<std::vector<std::uint8_t>> encode_png_gray(const GrayImage& image, int bit_depth,
+                                                  const PngEncodeOptions& options) {
+  if (bit_depth != 1 && bit_depth != 2 && bit_depth != 4 && bit_depth != 8) {
+    return make_error("grey PNG bit depth must be 1, 2, 4 or 8, got " + std::to_string(bit_depth));
+  }
+  if (bit_depth < 8) {
+    const int step = 255 / ((1 << bit_depth) - 1);
+    for (int j = 0; j < image.height(); ++j) {
+      std::span<const std::uint8_t> row = image.row(j);
+      for (int i = 0; i < image.width(); ++i) {
+        if (row[std::size_t(i)] % step != 0) {
+          return make_error("grey PNG of bit depth " + std::to_string(bit_depth) + ": pixel (" +
+                            std::to_string(i) + ", " + std::to_string(j) + ") is " +
+                            std::to_string(row[std::size_t(i)]) + ", not a multiple of " +
+                            std::to_string(step));
+        }
+      }
+    }
+  }
+  return encode_one_channel(image, SPNG_COLOR_TYPE_GRAYSCALE, bit_depth, nullptr, nullptr, options);
+}
+
+Result<std::vector<std::uint8_t>> encode_png_indexed(const GrayImage& indices,
+                                                     std::span<const Rgba8> palette) {
+  return encode_png_indexed(indices, palette, PngEncodeOptions{});
+}
+
+Result<std::vector<std::uint8_t>> encode_png_indexed(const GrayImage& indices,
+                                                     std::span<const Rgba8> palette,
+                                                     const PngEncodeOptions& options) {
+  if (palette.empty() || palette.size() > 256) {
+    return make_error("PNG palette must have 1..256 colours, got " +
+                      std::to_string(palette.size()));
+  }
+  for (int j = 0; j < indices.height(); ++j) {
+    std::span<const std::uint8_t> row = indices.row(j);
+    for (int i = 0; i < indices.width(); ++i) {
+      if (row[std::size_t(i)] >= palette.size()) {
+        return make_error("indexed PNG: pixel (" + std::to_string(i) + ", " + std::to_string(j) +
+                          ") has index " + std::to_string(row[std::size_t(i)]) +
+                          ", the palette has " + std::to_string(palette.size()) + " colours");
+      }
+    }
+  }
+  int depth = 1;
+  while ((std::size_t(1) << depth) < palette.size())
+    depth *= 2;
+  spng_plte plte{};
+  plte.n_entries = std::uint32_t(palette.size());
+  spng_trns trns{};
+  bool translucent = false;
+  for (std::size_t k = 0; k < palette.size(); ++k) {
+    plte.entries[k] = {palette[k].r, palette[k].g, palette[k].b, 255};
+    trns.type3_alpha[k] = palette[k].a;
+    if (palette[k].a != 255) {
+      translucent = true;
+      // tRNS may stop after the last entry that is not opaque.
+      trns.n_type3_entries = std::uint32_t(k + 1);
+    }
+  }
+  return encode_one_channel(indices, SPNG_COLOR_TYPE_INDEXED, depth, &plte,
+                            translucent ? &trns : nullptr, options);
+}
+
+Result<Image> decode_png(std::span<const std::uint8_t> bytes) {
+  auto decoder = open_decoder(bytes);
+  if (!decoder) return decoder.error();
+  spng_ctx* ctx = decoder->ctx.get();
+  auto image = Image::create(int(decoder->ihdr.width), int(decoder->ihdr.height));
   if (!image) return image.error();
   std::size_t size = 0;
-  if (int rc = spng_decoded_image_size(ctx.get(), SPNG_FMT_RGBA8, &size))
+  if (int rc = spng_decoded_image_size(ctx, SPNG_FMT_RGBA8, &size))
     return spng_failure("decode", rc);
   std::vector<std::uint8_t> rgba(size);
-  if (int rc = spng_decode_image(ctx.get(), rgba.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS))
+  if (int rc = spng_decode_image(ctx, rgba.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS))
     return spng_failure("decode", rc);
+  if (Status s = read_to_end(ctx, bytes); !s) return s.error();
   const int w = image->width(), h = image->height();
   for (int j = 0; j < h; ++j) {
     std::memcpy(image->row(j).data(), rgba.data() + std::size_t(h - 1 - j) * std::size_t(w) * 4,
                 std::size_t(w) * 4);
+  }
+  return image;
+}
+
+Result<GrayImage> decode_png_gray(std::span<const std::uint8_t> bytes) {
+  auto decoder = open_decoder(bytes);
+  if (!decoder) return decoder.error();
+  spng_ctx* ctx = decoder->ctx.get();
+  const spng_ihdr& ihdr = decoder->ihdr;
+  if (ihdr.color_type != SPNG_COLOR_TYPE_GRAYSCALE) {
+    return make_error(std::string("PNG: a grey file (colour type 0) was expected, this one is ") +
+                      png_color_type_name(color_type_of(ihdr.color_type)) + " (colour type " +
+                      std::to_string(ihdr.color_type) + ")");
+  }
+  spng_trns trns{};
+  if (spng_get_trns(ctx, &trns) == 0) {
+    return make_error("PNG: grey file with transparency (tRNS); read it as RGBA instead");
+  }
+  auto image = GrayImage::create(int(ihdr.width), int(ihdr.height));
+  if (!image) return image.error();
+  std::size_t size = 0;
+  // SPNG_FMT_RAW: samples as the file stores them, 16-bit ones big-endian.
+  if (int rc = spng_decoded_image_size(ctx, SPNG_FMT_RAW, &size)) return spng_failure("decode", rc);
+  std::vector<std::uint8_t> raw(size);
+  if (int rc = spng_decode_image(ctx, raw.data(), size, SPNG_FMT_RAW, 0))
+    return spng_failure("decode", rc);
+  if (Status s = read_to_end(ctx, bytes); !s) return s.error();
+
+  const int w = image->width(), h = image->height(), depth = ihdr.bit_depth;
+  const std::size_t row_bytes = (std::size_t(w) * std::size_t(depth) + 7) / 8;
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* src = raw.data() + std::size_t(y) * row_bytes;
+    std::span<std::uint8_t> dst = image->row(h - 1 - y);
+    if (depth == 8) {
+      std::memcpy(dst.data(), src, std::size_t(w));
+    } else if (depth == 16) {
+      for (int i = 0; i < w; ++i) {
+        const unsigned s = unsigned(src[2 * std::size_t(i)]) << 8 | src[2 * std::size_t(i) + 1];
+        dst[std::size_t(i)] = std::uint8_t((s * 255u + 32767u) / 65535u);
+      }
+    } else {
+      const int step = 255 / ((1 << depth) - 1);
+      const unsigned mask = (1u << depth) - 1u;
+      const int per_byte = 8 / depth;
+      for (int i = 0; i < w; ++i) {
+        const unsigned byte = src[std::size_t(i / per_byte)];
+        const int shift = 8 - depth * (i % per_byte + 1);
+        dst[std::size_t(i)] = std::uint8_t(((byte >> shift) & mask) * unsigned(step));
+      }
+    }
   }
   return image;
 }

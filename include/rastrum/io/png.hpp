@@ -7,16 +7,70 @@
 #include <string>
 #include <vector>
 
+#include "rastrum/core/gray_image.hpp"
 #include "rastrum/core/image.hpp"
 #include "rastrum/core/result.hpp"
 
 namespace rastrum::io {
 
+// Which row filter the encoder tries. Filters rarely pay for packed (1, 2, 4-bit) or
+// indexed rows, and choosing one per row costs more than the deflate of the row itself.
+enum class PngFilter {
+  automatic,  // none for indexed and sub-byte grey rows, adaptive for the rest
+  none,       // every row unfiltered
+  adaptive,   // per row, the filter libspng's heuristic picks among all five
+};
+
+struct PngEncodeOptions {
+  int compression_level = 6;  // zlib level 0 (stored) .. 9 (smallest)
+  PngFilter filter = PngFilter::automatic;
+  // The quickest useful settings: zlib level 1, no filtering.
+  static PngEncodeOptions fastest() { return {1, PngFilter::none}; }
+};
+
+enum class PngColorType { gray, gray_alpha, rgb, rgba, indexed };
+// "gray", "gray-alpha", "rgb", "rgba", "indexed".
+const char* png_color_type_name(PngColorType type);
+
+struct PngInfo {
+  int width = 0, height = 0;
+  PngColorType color_type = PngColorType::rgba;
+  int bit_depth = 8;
+};
+
+// The header of a PNG file, validated (signature, IHDR fields and CRC, at most
+// kMaxImageSide per side); the image data is not read.
+Result<PngInfo> read_png_info(std::span<const std::uint8_t> bytes);
+
 // 8-bit RGBA PNG bytes of the image.
 Result<std::vector<std::uint8_t>> encode_png(const Image& image);
+Result<std::vector<std::uint8_t>> encode_png(const Image& image, const PngEncodeOptions& options);
 // Decodes any PNG that libspng reads (converted to 8-bit RGBA); refuses images larger
 // than kMaxImageSide per side before decoding them.
 Result<Image> decode_png(std::span<const std::uint8_t> bytes);
+
+// Grey files (colour type 0, bit depth 1, 2, 4, 8 or 16) without a tRNS chunk, read
+// without a detour through RGBA: a sample s of depth d < 16 becomes s * 255 / (2^d - 1)
+// (exact), a 16-bit sample round(s * 255 / 65535). Any other file is refused with an error
+// naming its colour type.
+Result<GrayImage> decode_png_gray(std::span<const std::uint8_t> bytes);
+
+// A grey PNG of bit depth 1, 2, 4 or 8. Below 8 bits every value must be one of the
+// depth's levels, a multiple of 255 / (2^depth - 1); the error names the first pixel
+// (i, j) that is not.
+Result<std::vector<std::uint8_t>> encode_png_gray(const GrayImage& image, int bit_depth = 8);
+Result<std::vector<std::uint8_t>> encode_png_gray(const GrayImage& image, int bit_depth,
+                                                  const PngEncodeOptions& options);
+
+// An indexed PNG: each pixel of `indices` is an entry of `palette` (1..256 colours). The
+// file's bit depth is the smallest of 1, 2, 4, 8 that holds palette.size() - 1; a tRNS
+// chunk is written only when some entry has alpha below 255. The error names the first
+// pixel whose index is not below palette.size().
+Result<std::vector<std::uint8_t>> encode_png_indexed(const GrayImage& indices,
+                                                     std::span<const Rgba8> palette);
+Result<std::vector<std::uint8_t>> encode_png_indexed(const GrayImage& indices,
+                                                     std::span<const Rgba8> palette,
+                                                     const PngEncodeOptions& options);
 
 // Reads a whole file ("-" is standard input).
 Result<std::vector<std::uint8_t>> read_file(const std::string& path);
