@@ -6,6 +6,7 @@
 // order the format lists them. Nothing here recurses on the input's nesting (the JSON
 // library's parser and destructor are iterative too), so deeply nested input is safe.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
@@ -430,6 +431,101 @@ Result<Shape> parse_boundary_fill(const json& v, std::string_view path) {
   return Shape{std::move(fill)};
 }
 
+// [xmin, ymin, xmax, ymax] of finite numbers with xmin <= xmax and ymin <= ymax.
+Result<std::array<double, 4>> get_window(const json& v, std::string_view path) {
+  if (!v.is_array() || v.size() != 4) return expected(path, "[xmin, ymin, xmax, ymax]", v);
+  std::array<double, 4> w{};
+  for (std::size_t k = 0; k < 4; ++k) {
+    auto d = get_finite(v[k], index(path, k));
+    if (!d) return d.error();
+    w[k] = *d;
+  }
+  if (w[0] > w[2] || w[1] > w[3])
+    return fail(path, "expected xmin <= xmax and ymin <= ymax, got " + describe(v));
+  return w;
+}
+
+Result<Shape> parse_dither(const json& v, std::string_view path) {
+  if (auto s = check_keys(v, path,
+                          {"type", "region", "method", "levels", "cell", "cell_order",
+                           "diffuse_cells", "matrix", "noise_size", "seed", "serpentine", "linear"},
+                          "a dither");
+      !s)
+    return s.error();
+  DitherShape dither;
+  if (const json* region = find(v, "region")) {
+    auto w = get_window(*region, join(path, "region"));
+    if (!w) return w.error();
+    dither.whole_canvas = false;
+    dither.xmin = (*w)[0], dither.ymin = (*w)[1], dither.xmax = (*w)[2], dither.ymax = (*w)[3];
+  }
+  halftone::DitherSpec& spec = dither.spec;
+  auto method = require(v, path, "method");
+  if (!method) return method.error();
+  const std::string method_path = join(path, "method");
+  std::vector<std::string_view> method_names;
+  for (halftone::DitherMethod m : halftone::dither_methods())
+    method_names.push_back(halftone::method_name(m));
+  if (!(*method)->is_string()) return expected(method_path, "a method name", **method);
+  auto parsed_method = halftone::parse_dither_method((*method)->get_ref<const std::string&>());
+  if (!parsed_method) {
+    std::string message = "unknown dithering method " + describe(**method);
+    if (auto hint = detail::closest_match((*method)->get_ref<const std::string&>(), method_names))
+      message += " (did you mean " + quote(*hint) + "?)";
+    return fail(method_path, message);
+  }
+  spec.method = *parsed_method;
+  struct IntegerKey {
+    std::string_view key;
+    int* target;
+    int lo, hi;
+  };
+  for (IntegerKey k :
+       {IntegerKey{"levels", &spec.levels, 2, 256}, IntegerKey{"cell", &spec.cell, 1, 16},
+        IntegerKey{"matrix", &spec.matrix, 2, 256},
+        IntegerKey{"noise_size", &spec.noise_size, 2, 128}}) {
+    if (const json* value = find(v, k.key)) {
+      auto n = get_integer(*value, join(path, k.key), k.lo, k.hi);
+      if (!n) return n.error();
+      *k.target = int(*n);
+    }
+  }
+  if (const json* seed = find(v, "seed")) {
+    auto n = get_integer(*seed, join(path, "seed"), 0, std::int64_t(1) << 53);
+    if (!n) return n.error();
+    spec.seed = std::uint64_t(*n);
+  }
+  for (auto [key, target] :
+       {std::pair{"diffuse_cells", &spec.diffuse_cells}, std::pair{"serpentine", &spec.serpentine},
+        std::pair{"linear", &spec.linear_light}}) {
+    if (const json* value = find(v, key)) {
+      auto b = get_bool(*value, join(path, key));
+      if (!b) return b.error();
+      *target = *b;
+    }
+  }
+  if (const json* order = find(v, "cell_order")) {
+    const std::string order_path = join(path, "cell_order");
+    std::optional<halftone::CellOrder> parsed;
+    if (order->is_string())
+      parsed = halftone::parse_cell_order(order->get_ref<const std::string&>());
+    if (!parsed) return expected(order_path, "\"clustered\", \"dispersed\" or \"random\"", *order);
+    spec.cell_order = *parsed;
+  }
+  // The spec's own check speaks of command-line options ("--noise-size"); here they are
+  // keys ("noise_size").
+  if (Status s = halftone::check_spec(spec); !s) {
+    std::string message = s.message();
+    for (std::size_t at = message.find("--"); at != std::string::npos; at = message.find("--")) {
+      message.erase(at, 2);
+      for (std::size_t k = at; k < message.size() && message[k] != ' '; ++k)
+        if (message[k] == '-') message[k] = '_';
+    }
+    return fail(path, message);
+  }
+  return Shape{std::move(dither)};
+}
+
 constexpr Name<raster::LineClipper> kLineClippers[] = {
     {"cohen-sutherland", raster::LineClipper::cohen_sutherland},
     {"liang-barsky", raster::LineClipper::liang_barsky}};
@@ -449,17 +545,9 @@ Result<Shape> parse_clip(const json& v, std::string_view path, int depth) {
   ClipShape clip;
   auto window = require(v, path, "window");
   if (!window) return window.error();
-  const std::string window_path = join(path, "window");
-  if (!(*window)->is_array() || (*window)->size() != 4)
-    return expected(window_path, "[xmin, ymin, xmax, ymax]", **window);
-  double w[4];
-  for (std::size_t k = 0; k < 4; ++k) {
-    auto d = get_finite((**window)[k], index(window_path, k));
-    if (!d) return d.error();
-    w[k] = *d;
-  }
-  if (w[0] > w[2] || w[1] > w[3])
-    return fail(window_path, "expected xmin <= xmax and ymin <= ymax, got " + describe(**window));
+  auto window_value = get_window(**window, join(path, "window"));
+  if (!window_value) return window_value.error();
+  const std::array<double, 4>& w = *window_value;
   clip.xmin = w[0], clip.ymin = w[1], clip.xmax = w[2], clip.ymax = w[3];
   if (const json* a = find(v, "line_algorithm")) {
     auto r = get_name(*a, join(path, "line_algorithm"), "line clipping algorithm", kLineClippers,
@@ -632,7 +720,7 @@ Result<Shape> parse_group(const json& v, std::string_view path, int depth) {
 // Shape types of the format that this version reads but cannot draw yet.
 const Keys kLaterShapeTypes = {"ifs"};
 const Keys kShapeTypes = {"line",          "polyline", "polygon", "flood_fill",
-                          "boundary_fill", "clip",     "group"};
+                          "boundary_fill", "dither",   "clip",    "group"};
 
 // `depth` counts the clips and groups around the shape; bounded, so this recursion is too.
 Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
@@ -647,6 +735,7 @@ Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
   if (name == "polygon") return parse_polygon(v, path);
   if (name == "flood_fill") return parse_flood_fill(v, path);
   if (name == "boundary_fill") return parse_boundary_fill(v, path);
+  if (name == "dither") return parse_dither(v, path);
   if (name == "clip" || name == "group") {
     if (depth >= kMaxNesting)
       return fail(
@@ -659,7 +748,7 @@ Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
                                  " shapes yet (it renders " + list_names(kShapeTypes) + ")");
   std::string message = "unknown shape type " + quote(name);
   if (auto hint = detail::closest_match(name, {"line", "polyline", "polygon", "flood_fill",
-                                               "boundary_fill", "clip", "group", "ifs"}))
+                                               "boundary_fill", "dither", "clip", "group", "ifs"}))
     message += " (did you mean " + quote(*hint) + "?)";
   else
     message += " (expected " + list_names(kShapeTypes) + ")";

@@ -206,6 +206,33 @@ Status draw_boundary_fill(Image& image, const BoundaryFillShape& s, const Contex
   return raster::boundary_fill(image, seed, s.boundary, s.color, s.connectivity, limit);
 }
 
+// The region's pixels (and the clip window's, when inside a clip) are copied out, reduced
+// and copied back, so the method sees the region as an image of its own: error diffusion
+// starts at its top row, ordered dithering's tiles start at its corner.
+Status draw_dither(Image& image, const DitherShape& s, const Context& c) {
+  PixelRect r = area_clip(image, c);
+  if (!s.whole_canvas) {
+    const PixelRange x = area_range(s.xmin, s.xmax, image.width());
+    const PixelRange y = area_range(s.ymin, s.ymax, image.height());
+    r.xmin = std::max<std::int64_t>(r.xmin, x.first),
+    r.xmax = std::min<std::int64_t>(r.xmax, x.last);
+    r.ymin = std::max<std::int64_t>(r.ymin, y.first),
+    r.ymax = std::min<std::int64_t>(r.ymax, y.last);
+  }
+  if (r.empty()) return halftone::check_spec(s.spec);
+  const int w = int(r.xmax - r.xmin + 1), h = int(r.ymax - r.ymin + 1);
+  auto region = Image::create(w, h);
+  if (!region) return region.error();
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+      region->at(i, j) = image.at(int(r.xmin) + i, int(r.ymin) + j);
+  if (Status status = halftone::dither(*region, s.spec); !status) return status;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i)
+      image.at(int(r.xmin) + i, int(r.ymin) + j) = region->at(i, j);
+  return {};
+}
+
 struct Frame {
   std::span<const Shape> shapes;
   std::size_t next;
@@ -238,6 +265,8 @@ Status draw_tree(Image& image, const Shape& root, const std::string& prefix) {
             return draw_flood_fill(image, s, context);
           } else if constexpr (std::is_same_v<T, BoundaryFillShape>) {
             return draw_boundary_fill(image, s, context);
+          } else if constexpr (std::is_same_v<T, DitherShape>) {
+            return draw_dither(image, s, context);
           } else if constexpr (std::is_same_v<T, ClipShape>) {
             Context inner = context;
             inner.line_clipper = s.line_algorithm;

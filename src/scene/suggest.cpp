@@ -42,6 +42,12 @@ std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t li
 
 std::optional<std::string_view> closest_match(std::string_view word,
                                               std::initializer_list<std::string_view> candidates) {
+  return closest_match(word,
+                       std::span<const std::string_view>(candidates.begin(), candidates.size()));
+}
+
+std::optional<std::string_view> closest_match(std::string_view word,
+                                              std::span<const std::string_view> candidates) {
   std::optional<std::string_view> best;
   std::size_t best_distance = 0;
   for (std::string_view c : candidates) {

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string_view>
 
 namespace rastrum::scene::detail {
@@ -16,5 +17,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t li
 // edit for short words, two for longer ones. Ties go to the earlier candidate.
 std::optional<std::string_view> closest_match(std::string_view word,
                                               std::initializer_list<std::string_view> candidates);
+std::optional<std::string_view> closest_match(std::string_view word,
+                                              std::span<const std::string_view> candidates);
 
 }  // namespace rastrum::scene::detail

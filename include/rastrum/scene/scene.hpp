@@ -36,6 +36,7 @@
 #include "rastrum/core/image.hpp"
 #include "rastrum/core/result.hpp"
 #include "rastrum/core/vec.hpp"
+#include "rastrum/halftone/method.hpp"
 #include "rastrum/raster/fill.hpp"
 #include "rastrum/raster/line.hpp"
 #include "rastrum/raster/polygon.hpp"
@@ -101,12 +102,25 @@ struct BoundaryFillShape {
   friend bool operator==(const BoundaryFillShape&, const BoundaryFillShape&) = default;
 };
 
+// "type": "dither": reduces the pixels already drawn in a region of the canvas to a few
+// intensities with any method of the halftone module (the keys are the command line's
+// options: "method", "levels", "cell", "cell_order", "diffuse_cells", "matrix",
+// "noise_size", "seed", "serpentine", "linear"). The region [xmin, ymin, xmax, ymax] is in
+// canvas pixels, xmin <= i < xmax and ymin <= j < ymax as for a clip window; groups do not
+// move it, clips narrow it; by default it is the whole canvas.
+struct DitherShape {
+  bool whole_canvas = true;
+  double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
+  halftone::DitherSpec spec;
+  friend bool operator==(const DitherShape&, const DitherShape&) = default;
+};
+
 enum class PolygonClipAlgorithm { sutherland_hodgman, weiler_atherton };
 
 struct ClipShape;
 struct GroupShape;
 using Shape = std::variant<LineShape, PolylineShape, PolygonShape, FloodFillShape,
-                           BoundaryFillShape, ClipShape, GroupShape>;
+                           BoundaryFillShape, DitherShape, ClipShape, GroupShape>;
 
 // Nesting limit of "clip" and "group".
 inline constexpr int kMaxNesting = 32;
