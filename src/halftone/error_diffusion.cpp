@@ -3,8 +3,12 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "halftone/halftone_p.hpp"
@@ -57,6 +61,262 @@ Status check_kernel(const DiffusionKernel& kernel) {
   return {};
 }
 
+// Tones are integers: code values (or linear light on the same 0..255 scale) in units of
+// 2^-16, so every error and every share of it is an exact integer. 64 bits because the
+// bound below grows with the image: after n pixels no residual exceeds half the range
+// plus 12 n units (each of at most 12 shares is rounded by less than one unit), far
+// below 2^63 for any image Image::create allows.
+using Tone = std::int64_t;
+constexpr int kFractionBits = 16;
+constexpr Tone kFullScale = Tone(255) << kFractionBits;
+
+// Everything the quantiser needs, built once per call.
+struct LevelSet {
+  std::array<Tone, 256> tone_of_code{};  // tone of each input code value
+  int levels = 2;
+  std::array<std::uint8_t, 256> code{};    // output code of level k
+  std::array<Tone, 256> tone{};            // tone of level k
+  std::array<Tone, 255> twice_midpoint{};  // tone[k] + tone[k + 1]
+  // Code-value tones only: level of each half-code bin (b/2, (b+1)/2], b = 0..509.
+  std::array<std::uint8_t, 510> level_of_bin{};
+};
+
+LevelSet make_level_set(int levels, bool linear_light) {
+  LevelSet s;
+  s.levels = levels;
+  for (int v = 0; v < 256; ++v) {
+    s.tone_of_code[std::size_t(v)] =
+        linear_light ? Tone(std::llround(color::srgb_decode(v / 255.0) * double(kFullScale)))
+                     : Tone(v) << kFractionBits;
+  }
+  for (int k = 0; k < levels; ++k) {
+    s.code[std::size_t(k)] = level_value(k, levels);
+    s.tone[std::size_t(k)] = s.tone_of_code[s.code[std::size_t(k)]];
+  }
+  for (int k = 0; k + 1 < levels; ++k)
+    s.twice_midpoint[std::size_t(k)] = s.tone[std::size_t(k)] + s.tone[std::size_t(k) + 1];
+  if (!linear_light) {
+    // Midpoints of code-value levels are half-integers: midpoint m/2 lies in no bin's
+    // interior, so each bin holds one level (ties go to the lower level).
+    for (int b = 0; b < 510; ++b) {
+      int k = 0;
+      while (k + 1 < levels && s.code[std::size_t(k)] + s.code[std::size_t(k) + 1] <= b)
+        ++k;
+      s.level_of_bin[std::size_t(b)] = std::uint8_t(k);
+    }
+  }
+  return s;
+}
+
+// The nearest level to a tone, ties to the lower one. Three ways with one answer: a
+// compare for two levels, a table of half-code bins for code-value tones, and a binary
+// search of the midpoints for linear light.
+struct TwoLevels {
+  static int level(const LevelSet& s, Tone wanted) { return int(2 * wanted > s.twice_midpoint[0]); }
+};
+struct BinnedLevels {
+  static int level(const LevelSet& s, Tone wanted) {
+    const Tone clamped = std::clamp<Tone>(wanted, 1, kFullScale);
+    return s.level_of_bin[std::size_t((clamped - 1) >> (kFractionBits - 1))];
+  }
+};
+struct SearchedLevels {
+  static int level(const LevelSet& s, Tone wanted) {
+    // Counts the midpoints below `wanted`; steps 128, 64, ..., 1 reach all 255.
+    const int midpoints = s.levels - 1;
+    int k = 0;
+    for (int step = 128; step > 0; step >>= 1) {
+      if (k + step <= midpoints && 2 * wanted > s.twice_midpoint[std::size_t(k + step - 1)]) {
+        k += step;
+      }
+    }
+    return k;
+  }
+};
+
+// floor(x / d), also for negative x.
+constexpr Tone floor_div(Tone x, Tone d) {
+  const Tone q = x / d;
+  return q - Tone((x % d != 0) && ((x < 0) != (d < 0)));
+}
+
+// A kernel known at compile time: the taps are unrolled and the shares along the row are
+// carried in registers.
+template <const DiffusionTap* Taps, std::size_t Count, int Divisor>
+struct FixedKernel {
+  static constexpr std::size_t count = Count;
+  static constexpr int divisor = Divisor;
+  static constexpr DiffusionTap tap(std::size_t k) { return Taps[k]; }
+  static constexpr Tone cumulative(std::size_t k) {
+    Tone c = 0;
+    for (std::size_t t = 0; t <= k; ++t)
+      c += Taps[t].weight;
+    return c;
+  }
+};
+
+// Splits the residual among the taps in their order: tap k gets
+// floor(R C_k / D) - floor(R C_(k-1) / D), C_k the sum of the first k + 1 weights, so the
+// shares add up to floor(R W / D) exactly (all of R when the weights sum to the divisor).
+template <class Kernel, class Quantiser, int Step>
+void diffuse_row_fixed(std::uint8_t* pixels, int width, Tone* const* rows, const LevelSet& s,
+                       const DiffusionKernel&) {
+  constexpr auto share_floor = [](Tone product) {
+    if constexpr (std::has_single_bit(unsigned(Kernel::divisor))) {
+      return product >> std::countr_zero(unsigned(Kernel::divisor));
+    } else {
+      return floor_div(product, Kernel::divisor);
+    }
+  };
+  Tone* const next1 = rows[1];
+  Tone* const next2 = rows[2];
+  const Tone* const current = rows[0];
+  Tone ahead1 = 0, ahead2 = 0;  // this row's shares for the next two pixels along the scan
+  for (int n = 0; n < width; ++n) {
+    const int i = Step > 0 ? n : width - 1 - n;
+    const Tone wanted = (s.tone_of_code[pixels[i]] + current[i]) + ahead1;
+    const int k = Quantiser::level(s, wanted);
+    pixels[i] = s.code[std::size_t(k)];
+    const Tone residual = wanted - s.tone[std::size_t(k)];
+    ahead1 = ahead2;
+    ahead2 = 0;
+    Tone before = 0;
+    [&]<std::size_t... K>(std::index_sequence<K...>) {
+      (
+          [&] {
+            constexpr DiffusionTap t = Kernel::tap(K);
+            const Tone upto = share_floor(residual * Kernel::cumulative(K));
+            const Tone share = upto - before;
+            before = upto;
+            if constexpr (t.dy == 0) {
+              (t.dx == 1 ? ahead1 : ahead2) += share;
+            } else {
+              (t.dy == 1 ? next1 : next2)[i + Step * t.dx] += share;
+            }
+          }(),
+          ...);
+    }
+    (std::make_index_sequence<Kernel::count>{});
+  }
+}
+
+// Any kernel that passes check_kernel, with the same split.
+template <class Quantiser, int Step>
+void diffuse_row_general(std::uint8_t* pixels, int width, Tone* const* rows, const LevelSet& s,
+                         const DiffusionKernel& kernel) {
+  for (int n = 0; n < width; ++n) {
+    const int i = Step > 0 ? n : width - 1 - n;
+    const Tone wanted = s.tone_of_code[pixels[i]] + rows[0][i];
+    const int k = Quantiser::level(s, wanted);
+    pixels[i] = s.code[std::size_t(k)];
+    const Tone residual = wanted - s.tone[std::size_t(k)];
+    Tone cumulative = 0, before = 0;
+    for (const DiffusionTap& t : kernel.taps) {
+      cumulative += t.weight;
+      const Tone upto = floor_div(residual * cumulative, kernel.divisor);
+      rows[t.dy][i + Step * t.dx] += upto - before;
+      before = upto;
+    }
+  }
+}
+
+using RowFn = void (*)(std::uint8_t*, int, Tone* const*, const LevelSet&, const DiffusionKernel&);
+
+using FloydSteinberg = FixedKernel<kFloydSteinberg, std::size(kFloydSteinberg), 16>;
+using JarvisJudiceNinke = FixedKernel<kJarvisJudiceNinke, std::size(kJarvisJudiceNinke), 48>;
+using Stucki = FixedKernel<kStucki, std::size(kStucki), 42>;
+using Burkes = FixedKernel<kBurkes, std::size(kBurkes), 32>;
+using Sierra = FixedKernel<kSierra, std::size(kSierra), 32>;
+using Atkinson = FixedKernel<kAtkinson, std::size(kAtkinson), 8>;
+
+// The built-in kernel with exactly these taps (in this order) and divisor, if any.
+int fixed_kernel_index(const DiffusionKernel& kernel) {
+  for (std::size_t k = 0; k < kKernels.size(); ++k) {
+    const DiffusionKernel& known = kKernels[k];
+    if (known.divisor != kernel.divisor || known.taps.size() != kernel.taps.size()) continue;
+    bool same = true;
+    for (std::size_t t = 0; t < known.taps.size(); ++t) {
+      const DiffusionTap a = known.taps[t], b = kernel.taps[t];
+      same &= a.dx == b.dx && a.dy == b.dy && a.weight == b.weight;
+    }
+    if (same) return int(k);
+  }
+  return -1;
+}
+
+template <class Quantiser, int Step>
+RowFn row_function(int fixed_index) {
+  switch (fixed_index) {
+    case 0:
+      return diffuse_row_fixed<FloydSteinberg, Quantiser, Step>;
+    case 1:
+      return diffuse_row_fixed<JarvisJudiceNinke, Quantiser, Step>;
+    case 2:
+      return diffuse_row_fixed<Stucki, Quantiser, Step>;
+    case 3:
+      return diffuse_row_fixed<Burkes, Quantiser, Step>;
+    case 4:
+      return diffuse_row_fixed<Sierra, Quantiser, Step>;
+    case 5:
+      return diffuse_row_fixed<Atkinson, Quantiser, Step>;
+    default:
+      return diffuse_row_general<Quantiser, Step>;
+  }
+}
+
+template <int Step>
+RowFn row_function(int fixed_index, int levels, bool linear_light) {
+  if (levels == 2) return row_function<TwoLevels, Step>(fixed_index);
+  if (linear_light) return row_function<SearchedLevels, Step>(fixed_index);
+  return row_function<BinnedLevels, Step>(fixed_index);
+}
+
+// One channel's diffusion: the row functions for both directions and a ring of three
+// error rows, padded by kMaxReach on each side so taps past the left and right edges land
+// in cells that are never read.
+class ChannelDiffuser {
+ public:
+  ChannelDiffuser(const DiffusionKernel& kernel, const DiffusionOptions& options,
+                  const LevelSet& levels, int width)
+      : kernel_(kernel),
+        levels_(levels),
+        width_(width),
+        serpentine_(options.serpentine),
+        padded_(std::size_t(width) + 2 * kMaxReach),
+        errors_(std::size_t(kRows) * padded_, 0) {
+    const int fixed = fixed_kernel_index(kernel);
+    forward_ = row_function<1>(fixed, options.levels, options.linear_light);
+    backward_ = row_function<-1>(fixed, options.levels, options.linear_light);
+  }
+
+  // Quantises one row of codes in place; scan rows come in order 0, 1, 2, ...
+  void diffuse(std::uint8_t* pixels, int scan_row) {
+    std::array<Tone*, kRows> rows{};
+    for (int r = 0; r < kRows; ++r)
+      rows[std::size_t(r)] =
+          errors_.data() + std::size_t((scan_row + r) % kRows) * padded_ + kMaxReach;
+    const bool reversed = serpentine_ && scan_row % 2 == 1;
+    (reversed ? backward_ : forward_)(pixels, width_, rows.data(), levels_, kernel_);
+    // The row just finished becomes the ring's row two ahead: clear it for reuse.
+    std::fill_n(rows[0] - kMaxReach, padded_, Tone(0));
+  }
+
+ private:
+  const DiffusionKernel& kernel_;
+  const LevelSet& levels_;
+  int width_;
+  bool serpentine_;
+  std::size_t padded_;
+  std::vector<Tone> errors_;
+  RowFn forward_ = nullptr;
+  RowFn backward_ = nullptr;
+};
+
+Status check_diffusion(const DiffusionKernel& kernel, const DiffusionOptions& options) {
+  if (Status s = detail::check_levels(options.levels); !s) return s;
+  return check_kernel(kernel);
+}
+
 }  // namespace
 
 const DiffusionKernel& diffusion_kernel(KernelId id) {
@@ -67,69 +327,33 @@ std::span<const DiffusionKernel> diffusion_kernels() {
   return kKernels;
 }
 
+Status error_diffuse(GrayImage& image, const DiffusionKernel& kernel,
+                     const DiffusionOptions& options) {
+  if (Status s = check_diffusion(kernel, options); !s) return s;
+  const LevelSet levels = make_level_set(options.levels, options.linear_light);
+  ChannelDiffuser diffuser(kernel, options, levels, image.width());
+  for (int scan_row = 0; scan_row < image.height(); ++scan_row)
+    diffuser.diffuse(image.row(image.height() - 1 - scan_row).data(), scan_row);
+  return {};
+}
+
 Status error_diffuse(Image& image, const DiffusionKernel& kernel, const DiffusionOptions& options) {
-  if (Status s = detail::check_levels(options.levels); !s) return s;
-  if (Status s = check_kernel(kernel); !s) return s;
-  const int levels = options.levels;
+  if (Status s = check_diffusion(kernel, options); !s) return s;
+  const LevelSet levels = make_level_set(options.levels, options.linear_light);
   const int width = image.width();
-
-  // Tone of each code value and of each output level in the space errors are measured in.
-  std::array<float, 256> tone{};
-  for (int v = 0; v < 256; ++v) {
-    const double e = v / 255.0;
-    tone[std::size_t(v)] = float(options.linear_light ? color::srgb_decode(e) : e);
-  }
-  std::vector<std::uint8_t> level_code(static_cast<std::size_t>(levels));
-  std::vector<float> level_tone(static_cast<std::size_t>(levels));
-  for (int k = 0; k < levels; ++k) {
-    level_code[std::size_t(k)] = level_value(k, levels);
-    level_tone[std::size_t(k)] = tone[level_code[std::size_t(k)]];
-  }
-  struct Share {
-    int dx, dy;
-    float fraction;
-  };
-  std::vector<Share> shares;
-  for (const DiffusionTap& t : kernel.taps) {
-    if (t.weight > 0) shares.push_back({t.dx, t.dy, float(t.weight) / float(kernel.divisor)});
-  }
-
-  // A ring of three error rows per channel, padded by kMaxReach on each side so taps past
-  // the left and right edges land in discarded cells.
-  const std::size_t padded = std::size_t(width + 2 * kMaxReach);
-  std::vector<float> errors(std::size_t(kRows) * 3 * padded, 0.0f);
-  auto error_row = [&](int scan_row, int c) {
-    return errors.data() + (std::size_t(scan_row % kRows) * 3 + std::size_t(c)) * padded +
-           kMaxReach;
-  };
-
+  // Each channel is diffused on its own, exactly as a grey image of that channel would be.
+  std::array<ChannelDiffuser, 3> channels{ChannelDiffuser(kernel, options, levels, width),
+                                          ChannelDiffuser(kernel, options, levels, width),
+                                          ChannelDiffuser(kernel, options, levels, width)};
+  std::vector<std::uint8_t> codes(static_cast<std::size_t>(width));
   for (int scan_row = 0; scan_row < image.height(); ++scan_row) {
-    const int j = image.height() - 1 - scan_row;
-    const bool reversed = options.serpentine && (scan_row % 2 == 1);
-    const int step = reversed ? -1 : 1;
-    auto row = image.row(j);
+    auto row = image.row(image.height() - 1 - scan_row);
     for (int c = 0; c < 3; ++c) {
-      std::array<float*, kRows> err{};
-      for (int r = 0; r < kRows; ++r)
-        err[std::size_t(r)] = error_row(scan_row + r, c);
-      for (int n = 0; n < width; ++n) {
-        const int i = reversed ? width - 1 - n : n;
-        std::uint8_t& v = detail::channel(row[std::size_t(i)], c);
-        const float wanted = tone[v] + err[0][i];
-        // Nearest level tone: the first level above `wanted`, or the one below it.
-        auto above = std::upper_bound(level_tone.begin(), level_tone.end(), wanted);
-        std::size_t k = std::size_t(above - level_tone.begin());
-        if (k == level_tone.size() ||
-            (k > 0 && wanted - level_tone[k - 1] <= level_tone[k] - wanted)) {
-          --k;
-        }
-        v = level_code[k];
-        const float residual = wanted - level_tone[k];
-        for (const Share& s : shares)
-          err[std::size_t(s.dy)][i + step * s.dx] += residual * s.fraction;
-      }
-      // The row just finished becomes the ring's row two ahead: clear it for reuse.
-      std::fill_n(err[0] - kMaxReach, padded, 0.0f);
+      for (int i = 0; i < width; ++i)
+        codes[std::size_t(i)] = detail::channel(row[std::size_t(i)], c);
+      channels[std::size_t(c)].diffuse(codes.data(), scan_row);
+      for (int i = 0; i < width; ++i)
+        detail::channel(row[std::size_t(i)], c) = codes[std::size_t(i)];
     }
   }
   return {};

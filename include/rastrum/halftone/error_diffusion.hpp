@@ -1,11 +1,20 @@
 // Error diffusion: pixels are visited row by row, each colour channel is rounded to the
 // nearest output level and the rounding error is handed on, in fixed proportions, to the
 // neighbours not yet visited. Kernels are plain data (taps and a divisor).
+//
+// The arithmetic is exact integer arithmetic: tones are code values (or, in linear light,
+// sRGB-decoded values on the same 0..255 scale) in units of 2^-16. A pixel takes the level
+// nearest to its tone plus the error carried to it (ties to the lower level); the residual
+// R is split among the taps in their order, tap k getting floor(R C_k / D) -
+// floor(R C_(k-1) / D), where C_k is the sum of the first k + 1 weights and D the divisor.
+// The shares therefore add up to floor(R W / D) for weight sum W: nothing is lost to
+// rounding, and the result depends on the inputs alone.
 #pragma once
 
 #include <span>
 #include <string_view>
 
+#include "rastrum/core/gray_image.hpp"
 #include "rastrum/core/image.hpp"
 #include "rastrum/core/result.hpp"
 #include "rastrum/halftone/dither.hpp"
@@ -40,8 +49,14 @@ struct DiffusionOptions {
 };
 
 // Rows are visited top to bottom as displayed (j = height - 1 down to 0). Error pushed past
-// the image's edges is lost. Alpha is left unchanged.
+// the image's edges is lost. Alpha is left unchanged. The three colour channels are
+// diffused independently, each exactly as the grey overload below diffuses a grey image.
 Status error_diffuse(Image& image, const DiffusionKernel& kernel,
+                     const DiffusionOptions& options = {});
+// The same on one channel: the result equals the red (= green = blue) channel of the
+// RGBA overload run on the image expanded to r = g = b. The six built-in kernels run
+// through code specialised for each (the taps of a kernel are compared, not its name).
+Status error_diffuse(GrayImage& image, const DiffusionKernel& kernel,
                      const DiffusionOptions& options = {});
 
 // Halftoning with error diffusion between blocks: each n x n block (1 <= n <= 15) is one
