@@ -15,6 +15,7 @@ targets=(
   "scene tests/fuzz/corpus tests/fuzz/scene.dict 4096"
   "wkt tests/fuzz/corpus-wkt tests/fuzz/wkt.dict 4096"
   "clip tests/fuzz/corpus-clip - 2048"
+  "png tests/fuzz/corpus-png tests/fuzz/png.dict 4096"
 )
 
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DRASTRUM_FUZZ=ON \

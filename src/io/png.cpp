@@ -107,11 +107,12 @@ PngColorType color_type_of(int spng_color_type) {
 }
 
 Status apply_options(spng_ctx* ctx, const PngEncodeOptions& options, bool packed_or_indexed) {
-  if (options.compression_level < 0 || options.compression_level > 9) {
-    return make_error("PNG compression level must be in 0..9, got " +
-                      std::to_string(options.compression_level));
+  int level = options.compression_level;
+  if (level == kPngAutomaticLevel) level = packed_or_indexed ? 3 : 6;
+  if (level < 0 || level > 9) {
+    return make_error("PNG compression level must be in 0..9, got " + std::to_string(level));
   }
-  if (int rc = spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, options.compression_level))
+  if (int rc = spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, level))
     return spng_failure("options", rc);
   const bool unfiltered = options.filter == PngFilter::none ||
                           (options.filter == PngFilter::automatic && packed_or_indexed);

@@ -161,7 +161,7 @@ TEST(PngGray, RoundTripEveryDepthAndSize) {
 
 TEST(PngGray, EveryEncodeOptionRoundTrips) {
   GrayImage img = random_levels(50, 20, 1, 5);
-  for (int level = 0; level <= 9; ++level) {
+  for (int level = io::kPngAutomaticLevel; level <= 9; ++level) {
     for (io::PngFilter filter :
          {io::PngFilter::automatic, io::PngFilter::none, io::PngFilter::adaptive}) {
       for (int depth : {1, 8}) {
@@ -177,7 +177,7 @@ TEST(PngGray, EveryEncodeOptionRoundTrips) {
   ASSERT_TRUE(fast.ok());
   EXPECT_EQ(*io::decode_png_gray(*fast), img);
   EXPECT_FALSE(io::encode_png_gray(img, 8, {10, io::PngFilter::none}).ok());
-  EXPECT_FALSE(io::encode_png_gray(img, 8, {-1, io::PngFilter::none}).ok());
+  EXPECT_FALSE(io::encode_png_gray(img, 8, {-2, io::PngFilter::none}).ok());
   Image rgba = random_image(9, 4, 3);
   for (int level : {0, 1, 9}) {
     auto bytes = io::encode_png(rgba, {level, io::PngFilter::automatic});

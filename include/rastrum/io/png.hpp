@@ -21,8 +21,13 @@ enum class PngFilter {
   adaptive,   // per row, the filter libspng's heuristic picks among all five
 };
 
+// The compression level that adapts to the rows: zlib level 3 for indexed and sub-byte grey
+// rows (on a dithered 4096 x 4096 one-bit image it deflates about three times faster than
+// level 6 for a file under 1% larger), level 6 for the rest.
+inline constexpr int kPngAutomaticLevel = -1;
+
 struct PngEncodeOptions {
-  int compression_level = 6;  // zlib level 0 (stored) .. 9 (smallest)
+  int compression_level = kPngAutomaticLevel;  // or a zlib level, 0 (stored) .. 9 (smallest)
   PngFilter filter = PngFilter::automatic;
   // The quickest useful settings: zlib level 1, no filtering.
   static PngEncodeOptions fastest() { return {1, PngFilter::none}; }
