@@ -3,11 +3,16 @@
 // disagree; even-odd sits left of nonzero.
 #include "rastrum/scene/showcase.hpp"
 
+#include "rastrum/color/models.hpp"
+#include "rastrum/color/perception.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -540,16 +545,189 @@ void panel_transformations(std::vector<Shape>& shapes, const PixelRect& area) {
   }
 }
 
+// --- (h) limited intensities: one picture, eight ways ------------------------------------
+
+Rgba8 srgb8(const color::Triple& srgb, std::uint8_t alpha = 255) {
+  auto q8 = [](double x) { return std::uint8_t(std::clamp(std::lround(x * 255.0), 0L, 255L)); };
+  return {q8(srgb[0]), q8(srgb[1]), q8(srgb[2]), alpha};
+}
+
+// A continuous-tone tile: a grey ramp along the top and a shaded ball on a sky gradient,
+// drawn with 1-pixel strips and nested discs so every level between 0 and 255 occurs.
+void add_tone_tile(std::vector<Shape>& shapes, int x0, int y0, int w, int h) {
+  const int ramp_h = 34;
+  for (int i = 0; i < w; ++i) {
+    const auto v = std::uint8_t(std::lround(255.0 * i / (w - 1)));
+    add_rect(shapes, x0 + i, y0 + h - ramp_h, x0 + i + 1, y0 + h, {v, v, v, 255});
+  }
+  const int sky_h = h - ramp_h - 4;
+  for (int j = 0; j < sky_h; ++j) {
+    const double t = double(j) / (sky_h - 1);
+    add_rect(shapes, x0, y0 + j, x0 + w, y0 + j + 1,
+             srgb8(color::mix_linear({0.05, 0.08, 0.2}, {0.55, 0.75, 0.95}, t)));
+  }
+  // The ball: discs shrinking towards a highlight up and to the left of the centre, each
+  // a little brighter (Lambert-like shading, no lighting model needed).
+  const double cx = x0 + w * 0.5, cy = y0 + sky_h * 0.47, radius = std::min(w, sky_h) * 0.42;
+  constexpr int kDiscs = 48;
+  for (int k = 0; k < kDiscs; ++k) {
+    const double t = double(k) / (kDiscs - 1);
+    const double r = radius * (1 - 0.96 * t);
+    const double hx = cx - radius * 0.35 * t, hy = cy + radius * 0.35 * t;
+    const double shade = 0.06 + 0.94 * std::pow(t, 0.8);
+    std::vector<Point2d> disc;
+    for (int a = 0; a < 64; ++a) {
+      const double phi = 2 * std::numbers::pi * a / 64;
+      disc.push_back({hx + r * std::cos(phi), hy + r * std::sin(phi)});
+    }
+    add_polygon(
+        shapes, std::move(disc),
+        srgb8(color::linear_rgb_to_srgb({0.95 * shade, 0.42 * shade * shade, 0.12 * shade})));
+  }
+}
+
+void panel_dithering(std::vector<Shape>& shapes, const PixelRect& area) {
+  add_card(shapes, area);
+  using halftone::DitherMethod;
+  struct Tile {
+    std::optional<DitherMethod> method;
+    halftone::CellOrder order = halftone::CellOrder::clustered;
+  };
+  const Tile tiles[] = {{std::nullopt},
+                        {DitherMethod::threshold},
+                        {DitherMethod::halftone},
+                        {DitherMethod::ordered},
+                        {DitherMethod::random},
+                        {DitherMethod::blue_noise},
+                        {DitherMethod::floyd_steinberg},
+                        {DitherMethod::jarvis_judice_ninke}};
+  constexpr int kTiles = int(std::size(tiles)), kInset = 16, kTileGap = 10;
+  const int w = int(area.xmax - area.xmin + 1), h = int(area.ymax - area.ymin + 1);
+  const int tile_w = (w - 2 * kInset - (kTiles - 1) * kTileGap) / kTiles;
+  const int tile_h = h - 2 * kInset;
+  for (int t = 0; t < kTiles; ++t) {
+    const int x0 = int(area.xmin) + kInset + t * (tile_w + kTileGap), y0 = int(area.ymin) + kInset;
+    add_tone_tile(shapes, x0, y0, tile_w, tile_h);
+    if (!tiles[t].method) continue;
+    DitherShape dither;
+    dither.whole_canvas = false;
+    dither.xmin = x0, dither.ymin = y0, dither.xmax = x0 + tile_w, dither.ymax = y0 + tile_h;
+    dither.spec.method = *tiles[t].method;
+    dither.spec.serpentine = *tiles[t].method == DitherMethod::jarvis_judice_ninke;
+    shapes.emplace_back(dither);
+  }
+}
+
+// --- (i) colour models: the HSV hexcone, the RGB cube, CMYK, intensities, mixing ---------
+
+void panel_color_models(std::vector<Shape>& shapes, const PixelRect& area) {
+  add_card(shapes, area);
+  const double x0 = double(area.xmin), y0 = double(area.ymin);
+  const double top = double(area.ymax + 1);
+  // HSV at full value: hue around the disc, saturation outwards.
+  {
+    const double cx = x0 + 128, cy = top - 128, radius = 104;
+    constexpr int kHues = 90, kRings = 12;
+    for (int k = 0; k < kHues; ++k)
+      for (int r = 0; r < kRings; ++r) {
+        const double a0 = 2 * std::numbers::pi * k / kHues,
+                     a1 = 2 * std::numbers::pi * (k + 1) / kHues;
+        const double r0 = radius * r / kRings, r1 = radius * (r + 1) / kRings;
+        const color::Triple rgb =
+            color::hsv_to_srgb({360.0 * (k + 0.5) / kHues, (r + 0.5) / kRings, 1.0});
+        add_polygon(shapes,
+                    {{cx + r0 * std::cos(a0), cy + r0 * std::sin(a0)},
+                     {cx + r1 * std::cos(a0), cy + r1 * std::sin(a0)},
+                     {cx + r1 * std::cos(a1), cy + r1 * std::sin(a1)},
+                     {cx + r0 * std::cos(a1), cy + r0 * std::sin(a1)}},
+                    srgb8(rgb));
+      }
+  }
+  // The RGB cube seen along its grey diagonal: the faces r = 1, g = 1 and b = 1 meet at white.
+  {
+    const double cx = x0 + 352, cy = top - 136, edge = 98;
+    const double c30 = std::cos(std::numbers::pi / 6), s30 = 0.5;
+    auto project = [&](double r, double g, double b) {
+      return Point2d{cx + (g - r) * c30 * edge, cy + (b - (r + g) * s30) * edge};
+    };
+    constexpr int kSteps = 12;
+    for (int face = 0; face < 3; ++face)
+      for (int u = 0; u < kSteps; ++u)
+        for (int v = 0; v < kSteps; ++v) {
+          auto corner = [&](double a, double b) {
+            const double p = a / kSteps, q = b / kSteps;
+            return face == 0 ? project(1, p, q) : face == 1 ? project(p, 1, q) : project(p, q, 1);
+          };
+          const double p = (u + 0.5) / kSteps, q = (v + 0.5) / kSteps;
+          const color::Triple rgb = face == 0   ? color::Triple{1, p, q}
+                                    : face == 1 ? color::Triple{p, 1, q}
+                                                : color::Triple{p, q, 1};
+          add_polygon(shapes,
+                      {corner(u, v), corner(u + 1, v), corner(u + 1, v + 1), corner(u, v + 1)},
+                      srgb8(rgb));
+        }
+  }
+  // CMYK by the notes' rule: each colour above its four plates (C, M, Y, K amounts).
+  {
+    const color::Triple samples[] = {
+        {0.9, 0.45, 0.1}, {0.2, 0.6, 0.35}, {0.3, 0.35, 0.8}, {0.55, 0.5, 0.5}};
+    const Rgba8 plates[] = {
+        {0, 174, 239, 255}, {236, 0, 140, 255}, {255, 241, 0, 255}, {20, 20, 20, 255}};
+    for (int k = 0; k < 4; ++k) {
+      const double sx = x0 + 478 + k * 36, sy = top - 70;
+      add_rect(shapes, sx, sy, sx + 28, sy + 40, srgb8(samples[k]));
+      const auto cmyk = color::cmy_to_cmyk(color::srgb_to_cmy(samples[k]));
+      for (int p = 0; p < 4; ++p) {
+        const double py = sy - 12 - p * 34;
+        add_rect(shapes, sx, py - 26, sx + 28, py, kCellOff);
+        add_rect(shapes, sx, py - 26, sx + 28, py - 26 + 26 * cmyk[std::size_t(p)], plates[p]);
+      }
+    }
+  }
+  // Intensities: equal ratios (the notes' I0, r I0, ..., 1) above equal differences, both
+  // shown in linear light; the ratios look evenly spaced, the differences crowd the top.
+  {
+    constexpr int kPatches = 16;
+    const double bw = 18, bx = x0 + 24, by = y0 + 64;
+    auto series = color::intensity_series(0.01, kPatches - 1);
+    for (int k = 0; k < kPatches && series; ++k) {
+      const double geometric = (*series)[std::size_t(k)];
+      const double linear = double(k) / (kPatches - 1);
+      const double g = color::srgb_encode(geometric), l = color::srgb_encode(linear);
+      add_rect(shapes, bx + k * bw, by + 26, bx + (k + 1) * bw, by + 50, srgb8({g, g, g}));
+      add_rect(shapes, bx + k * bw, by, bx + (k + 1) * bw, by + 24, srgb8({l, l, l}));
+    }
+  }
+  // Mixing red and green: in linear light (above) and on the encoded values (below, darker
+  // in the middle: combining colours is not linear in the code values).
+  {
+    const double bx = x0 + 340, by = y0 + 64, bw = 260;
+    for (int i = 0; i < int(bw); ++i) {
+      const double t = i / (bw - 1);
+      add_rect(shapes, bx + i, by + 26, bx + i + 1, by + 50,
+               srgb8(color::mix_linear({1, 0, 0}, {0, 1, 0}, t)));
+      add_rect(shapes, bx + i, by, bx + i + 1, by + 24,
+               srgb8(color::mix_encoded({1, 0, 0}, {0, 1, 0}, t)));
+    }
+  }
+}
+
 constexpr int kMargin = 24;
 constexpr int kGap = 20;
 constexpr int kTopHeight = 360;
 constexpr int kRowHeight = 336;
-// Rows from the top of the poster: the line grids, then two rows of three panels.
+// Rows from the top of the poster: the line grids, two rows of three panels, the dithering
+// strip, then colour.
 constexpr int kTopRowBottom = kShowcaseHeight - kMargin - kTopHeight;
 constexpr int kRow2Top = kTopRowBottom - kGap - 1;
 constexpr int kRow2Bottom = kRow2Top - kRowHeight + 1;
 constexpr int kRow3Top = kRow2Bottom - kGap - 1;
-constexpr int kRow3Bottom = kMargin;
+constexpr int kRow3Bottom = kRow3Top - kRowHeight + 1;
+constexpr int kDitherHeight = 220;
+constexpr int kRow4Top = kRow3Bottom - kGap - 1;
+constexpr int kRow4Bottom = kRow4Top - kDitherHeight + 1;
+constexpr int kRow5Top = kRow4Bottom - kGap - 1;
+constexpr int kRow5Bottom = kMargin;
 constexpr int kCol1 = kMargin, kCol2 = kMargin + 320 + kGap, kCol3 = kCol2 + 300 + kGap;
 
 const ShowcasePanel kPanels[] = {
@@ -574,6 +752,14 @@ const ShowcasePanel kPanels[] = {
      "composition",
      {kCol3, kRow3Bottom, kShowcaseWidth - kMargin - 1, kRow3Top},
      panel_transformations},
+    {"limited intensities: the original, then threshold, halftone cells, Bayer 8x8, random, "
+     "blue noise, Floyd-Steinberg and serpentine Jarvis-Judice-Ninke, at 2 levels per channel",
+     {kMargin, kRow4Bottom, kShowcaseWidth - kMargin - 1, kRow4Top},
+     panel_dithering},
+    {"colour models: HSV, the RGB cube, CMYK plates, equal-ratio and equal-step intensities, "
+     "mixing in linear light and in code values",
+     {kCol2, kRow5Bottom, kShowcaseWidth - kMargin - 1, kRow5Top},
+     panel_color_models},
 };
 
 }  // namespace

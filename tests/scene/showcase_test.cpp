@@ -103,11 +103,30 @@ TEST(SceneShowcase, UsesEveryShapeAlgorithmAndRule) {
         },
         *shape);
   }
-  for (const char* what :
-       {"line dda", "line midpoint", "polyline closed", "polygon even-odd", "polygon nonzero",
-        "polygon translucent", "polygon scanline", "polygon half-space", "flood 4", "flood 8",
-        "boundary 4", "boundary 8", "clip sutherland-hodgman", "clip weiler-atherton",
-        "clip cohen-sutherland", "clip liang-barsky", "group"})
+  for (const char* what : {"line dda",
+                           "line midpoint",
+                           "polyline closed",
+                           "polygon even-odd",
+                           "polygon nonzero",
+                           "polygon translucent",
+                           "polygon scanline",
+                           "polygon half-space",
+                           "flood 4",
+                           "flood 8",
+                           "boundary 4",
+                           "boundary 8",
+                           "clip sutherland-hodgman",
+                           "clip weiler-atherton",
+                           "clip cohen-sutherland",
+                           "clip liang-barsky",
+                           "group",
+                           "dither threshold",
+                           "dither halftone",
+                           "dither ordered",
+                           "dither random",
+                           "dither blue-noise",
+                           "dither floyd-steinberg",
+                           "dither jarvis-judice-ninke"})
     EXPECT_GT(used[what], 0) << what;
 }
 
