@@ -9,7 +9,7 @@ if(NOT benchmark_FOUND)
 endif()
 
 add_executable(rastrum_bench main.cpp bench_raster.cpp bench_half_space.cpp bench_fill.cpp
-                             bench_clip_line.cpp bench_clip_polygon.cpp)
+                             bench_clip_line.cpp bench_clip_polygon.cpp bench_color.cpp)
 target_link_libraries(rastrum_bench PRIVATE rastrum::rastrum benchmark::benchmark)
 rastrum_warnings(rastrum_bench)
 
@@ -70,6 +70,20 @@ if(RASTRUM_BENCH_WITH_CLIPPER AND BENCH_CLIPPER_FOUND)
 else()
   message(STATUS "rastrum_bench: Clipper not found or switched off, built without the Clipper "
                  "anchor")
+endif()
+
+# Little CMS 2: the W6 colour conversion anchor.
+option(RASTRUM_BENCH_WITH_LCMS2 "Use Little CMS as a benchmark anchor when it is found" ON)
+if(RASTRUM_BENCH_WITH_LCMS2)
+  pkg_check_modules(BENCH_LCMS2 QUIET IMPORTED_TARGET lcms2)
+endif()
+if(RASTRUM_BENCH_WITH_LCMS2 AND BENCH_LCMS2_FOUND)
+  target_link_libraries(rastrum_bench PRIVATE PkgConfig::BENCH_LCMS2)
+  target_compile_definitions(rastrum_bench PRIVATE RASTRUM_HAVE_LCMS2)
+  message(STATUS "rastrum_bench: Little CMS anchor: lcms2 ${BENCH_LCMS2_VERSION}")
+else()
+  message(STATUS "rastrum_bench: Little CMS not found or switched off, built without the "
+                 "lcms2 anchor")
 endif()
 
 # One iteration of every benchmark, each drawing checked: seconds, for CI.

@@ -67,5 +67,6 @@ void register_half_space_cases();
 void register_fill_cases();
 void register_clip_line_cases();
 void register_clip_polygon_cases();
+void register_color_cases();
 
 }  // namespace rastrum_bench

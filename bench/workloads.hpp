@@ -183,6 +183,19 @@ inline std::vector<Line> w5_lines() {
 }
 
 // ---------------------------------------------------------------------------------------
+// W6: a 4096 x 4096 packed RGB8 image (3 bytes per pixel, sRGB-encoded), every byte one
+// draw of byte(), in row-major order.
+inline constexpr int kW6Side = 4096;
+
+inline std::vector<std::uint8_t> w6_rgb() {
+  Rng rng;
+  std::vector<std::uint8_t> out(std::size_t(3) * kW6Side * kW6Side);
+  for (std::uint8_t& v : out)
+    v = rng.byte();
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
 // Self-checks of the generators against the definition's figures; run at benchmark start.
 // Returns an empty string when all hold, else a message that names the failed check.
 inline std::string check_workloads() {
