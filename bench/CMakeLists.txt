@@ -72,6 +72,20 @@ else()
                  "anchor")
 endif()
 
+# rastrum_halftone_quality: PSNR after a Gaussian blur for every halftoning method, beside
+# ImageMagick's dithers. A measurement, not a timed benchmark; OpenCV (when found)
+# recomputes its blur as a cross-check.
+add_executable(rastrum_halftone_quality halftone_quality.cpp)
+target_link_libraries(rastrum_halftone_quality PRIVATE rastrum::halftone rastrum::io)
+rastrum_warnings(rastrum_halftone_quality)
+if(RASTRUM_BENCH_WITH_OPENCV AND RASTRUM_OPENCV_INCLUDE_DIR AND RASTRUM_OPENCV_IMGPROC_LIBRARY
+   AND RASTRUM_OPENCV_CORE_LIBRARY)
+  target_include_directories(rastrum_halftone_quality SYSTEM PRIVATE ${RASTRUM_OPENCV_INCLUDE_DIR})
+  target_link_libraries(rastrum_halftone_quality PRIVATE ${RASTRUM_OPENCV_IMGPROC_LIBRARY}
+                                                         ${RASTRUM_OPENCV_CORE_LIBRARY})
+  target_compile_definitions(rastrum_halftone_quality PRIVATE RASTRUM_HAVE_OPENCV)
+endif()
+
 # Little CMS 2: the W6 colour conversion anchor.
 option(RASTRUM_BENCH_WITH_LCMS2 "Use Little CMS as a benchmark anchor when it is found" ON)
 if(RASTRUM_BENCH_WITH_LCMS2)
