@@ -1,0 +1,1 @@
+rastrum_module(plot SOURCES chromaticity_diagram.cpp DEPS rastrum_core rastrum_color rastrum_raster)
