@@ -153,6 +153,14 @@ Status dither(Image& image, const DitherSpec& spec) {
 
 Status dither(GrayImage& image, const DitherSpec& spec) {
   if (Status s = check_spec(spec); !s) return s;
+  // Error diffusion has a grey path of its own, a quarter of the memory traffic.
+  if (auto kernel = method_kernel(spec.method)) {
+    DiffusionOptions options;
+    options.levels = spec.levels;
+    options.serpentine = spec.serpentine;
+    options.linear_light = spec.linear_light;
+    return error_diffuse(image, diffusion_kernel(*kernel), options);
+  }
   Image rgba = to_rgba(image);
   if (Status s = dither(rgba, spec); !s) return s;
   image = to_gray(rgba);
