@@ -68,5 +68,6 @@ void register_fill_cases();
 void register_clip_line_cases();
 void register_clip_polygon_cases();
 void register_color_cases();
+void register_dither_cases();
 
 }  // namespace rastrum_bench

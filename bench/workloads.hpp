@@ -35,6 +35,8 @@ class Rng {
   double u01() { return static_cast<double>(next() >> 8) * 0x1p-24; }
   double uni(double a, double b) { return a + (b - a) * u01(); }
   std::uint8_t byte() { return static_cast<std::uint8_t>(next() >> 24); }
+  // One raw 32-bit draw (W7 takes r() % 65).
+  std::uint32_t draw() { return next(); }
 
  private:
   // std::mt19937's result type may be wider than 32 bits; its values are not.
@@ -192,6 +194,25 @@ inline std::vector<std::uint8_t> w6_rgb() {
   std::vector<std::uint8_t> out(std::size_t(3) * kW6Side * kW6Side);
   for (std::uint8_t& v : out)
     v = rng.byte();
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// W7: a 4096 x 4096 grey ramp along x + y with uniform noise of +-32, one byte per pixel,
+// row-major (x fastest); row 0 is the first row of a PGM or PNG file (the top).
+inline constexpr int kW7Side = 4096;
+
+inline std::vector<std::uint8_t> w7_gray() {
+  Rng rng;
+  std::vector<std::uint8_t> out(std::size_t(kW7Side) * kW7Side);
+  for (int y = 0; y < kW7Side; ++y) {
+    for (int x = 0; x < kW7Side; ++x) {
+      const int ramp = 255 * (x + y) / 8190;
+      const int v = ramp + static_cast<int>(rng.draw() % 65) - 32;
+      out[std::size_t(y) * kW7Side + std::size_t(x)] =
+          static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+    }
+  }
   return out;
 }
 

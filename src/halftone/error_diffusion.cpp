@@ -108,30 +108,72 @@ LevelSet make_level_set(int levels, bool linear_light) {
   return s;
 }
 
-// The nearest level to a tone, ties to the lower one. Three ways with one answer: a
-// compare for two levels, a table of half-code bins for code-value tones, and a binary
-// search of the midpoints for linear light.
-struct TwoLevels {
-  static int level(const LevelSet& s, Tone wanted) { return int(2 * wanted > s.twice_midpoint[0]); }
+// The nearest level to a tone, ties to the lower one: its output code and its tone. Three
+// ways with one answer: a compare for two levels, a table of half-code bins for code-value
+// tones, and a binary search of the midpoints for linear light. Each copies what it needs
+// out of the LevelSet, so the pixel stores cannot make the compiler reload it.
+struct Pick {
+  std::uint8_t code;
+  Tone tone;
 };
-struct BinnedLevels {
-  static int level(const LevelSet& s, Tone wanted) {
-    const Tone clamped = std::clamp<Tone>(wanted, 1, kFullScale);
-    return s.level_of_bin[std::size_t((clamped - 1) >> (kFractionBits - 1))];
+class TwoLevels {
+ public:
+  static constexpr bool two_levels = true;
+  explicit TwoLevels(const LevelSet& s)
+      : threshold_(s.twice_midpoint[0] >> 1),  // 2w > m exactly when w > floor(m / 2)
+        low_code_(s.code[0]),
+        high_code_(s.code[1]),
+        low_tone_(s.tone[0]),
+        high_tone_(s.tone[1]) {}
+  // All ones when `wanted` takes the high level, else zero. The outcome is close to random,
+  // so it is a mask for bitwise selects, not a condition: a branch would be mispredicted
+  // half the time. (|threshold - wanted| < 2^62, see Tone.)
+  Tone high_mask(Tone wanted) const { return (threshold_ - wanted) >> 63; }
+  static Tone select(Tone mask, Tone low, Tone high) { return low ^ ((low ^ high) & mask); }
+  Pick operator()(Tone wanted) const {
+    const Tone mask = high_mask(wanted);
+    return {std::uint8_t(select(mask, low_code_, high_code_)), select(mask, low_tone_, high_tone_)};
   }
+  std::uint8_t code(Tone mask) const { return std::uint8_t(select(mask, low_code_, high_code_)); }
+  Tone low_tone() const { return low_tone_; }
+  Tone high_tone() const { return high_tone_; }
+
+ private:
+  Tone threshold_;
+  Tone low_code_, high_code_;
+  Tone low_tone_, high_tone_;
 };
-struct SearchedLevels {
-  static int level(const LevelSet& s, Tone wanted) {
+class BinnedLevels {
+ public:
+  static constexpr bool two_levels = false;
+  explicit BinnedLevels(const LevelSet& s) : s_(s) {}
+  Pick operator()(Tone wanted) const {
+    const Tone clamped = std::clamp<Tone>(wanted, 1, kFullScale);
+    const std::size_t k = s_.level_of_bin[std::size_t((clamped - 1) >> (kFractionBits - 1))];
+    return {s_.code[k], s_.tone[k]};
+  }
+
+ private:
+  const LevelSet& s_;
+};
+class SearchedLevels {
+ public:
+  static constexpr bool two_levels = false;
+  explicit SearchedLevels(const LevelSet& s) : s_(s) {}
+  Pick operator()(Tone wanted) const {
     // Counts the midpoints below `wanted`; steps 128, 64, ..., 1 reach all 255.
-    const int midpoints = s.levels - 1;
+    const int midpoints = s_.levels - 1;
     int k = 0;
     for (int step = 128; step > 0; step >>= 1) {
-      if (k + step <= midpoints && 2 * wanted > s.twice_midpoint[std::size_t(k + step - 1)]) {
+      if (k + step <= midpoints && 2 * wanted > s_.twice_midpoint[std::size_t(k + step - 1)]) {
         k += step;
       }
     }
-    return k;
+    return {s_.code[std::size_t(k)], s_.tone[std::size_t(k)]};
   }
+
+ private:
+  const LevelSet& s_;
 };
 
 // floor(x / d), also for negative x.
@@ -147,6 +189,13 @@ struct FixedKernel {
   static constexpr std::size_t count = Count;
   static constexpr int divisor = Divisor;
   static constexpr DiffusionTap tap(std::size_t k) { return Taps[k]; }
+  // The farthest row a tap reaches.
+  static constexpr int reach = [] {
+    int r = 0;
+    for (std::size_t k = 0; k < Count; ++k)
+      r = std::max(r, Taps[k].dy);
+    return r;
+  }();
   static constexpr Tone cumulative(std::size_t k) {
     Tone c = 0;
     for (std::size_t t = 0; t <= k; ++t)
@@ -168,16 +217,35 @@ void diffuse_row_fixed(std::uint8_t* pixels, int width, Tone* const* rows, const
       return floor_div(product, Kernel::divisor);
     }
   };
-  Tone* const next1 = rows[1];
-  Tone* const next2 = rows[2];
+  const Quantiser quantise(s);
+  const std::array<Tone, 256> tone_of_code = s.tone_of_code;
   const Tone* const current = rows[0];
-  Tone ahead1 = 0, ahead2 = 0;  // this row's shares for the next two pixels along the scan
-  for (int n = 0; n < width; ++n) {
-    const int i = Step > 0 ? n : width - 1 - n;
-    const Tone wanted = (s.tone_of_code[pixels[i]] + current[i]) + ahead1;
-    const int k = Quantiser::level(s, wanted);
-    pixels[i] = s.code[std::size_t(k)];
-    const Tone residual = wanted - s.tone[std::size_t(k)];
+  const std::array<Tone*, kMaxReach> next_rows{rows[1], rows[2]};
+  // This row's shares, kept in registers until no later pixel of the row adds to them:
+  // along the row for the next two pixels, and for the cells i - 2 .. i + 2 (in scan
+  // direction) of each of the next two rows.
+  Tone ahead1 = 0, ahead2 = 0;
+  std::array<std::array<Tone, 2 * kMaxReach + 1>, kMaxReach> below{};
+  int i = Step > 0 ? 0 : width - 1;
+  for (int n = 0; n < width; ++n, i += Step) {
+    const Tone wanted = (tone_of_code[pixels[i]] + current[i]) + ahead1;
+    // The residual, and the first tap's share floor(R C_0 / D) (which the next pixel waits
+    // for): with two levels both candidates are worked out while the comparison runs.
+    Tone residual, first_upto;
+    if constexpr (Quantiser::two_levels) {
+      const Tone low = wanted - quantise.low_tone(), high = wanted - quantise.high_tone();
+      const Tone low_upto = share_floor(low * Kernel::cumulative(0));
+      const Tone high_upto = share_floor(high * Kernel::cumulative(0));
+      const Tone mask = quantise.high_mask(wanted);
+      pixels[i] = quantise.code(mask);
+      residual = TwoLevels::select(mask, low, high);
+      first_upto = TwoLevels::select(mask, low_upto, high_upto);
+    } else {
+      const Pick level = quantise(wanted);
+      pixels[i] = level.code;
+      residual = wanted - level.tone;
+      first_upto = share_floor(residual * Kernel::cumulative(0));
+    }
     ahead1 = ahead2;
     ahead2 = 0;
     Tone before = 0;
@@ -185,18 +253,32 @@ void diffuse_row_fixed(std::uint8_t* pixels, int width, Tone* const* rows, const
       (
           [&] {
             constexpr DiffusionTap t = Kernel::tap(K);
-            const Tone upto = share_floor(residual * Kernel::cumulative(K));
+            const Tone upto = K == 0 ? first_upto : share_floor(residual * Kernel::cumulative(K));
             const Tone share = upto - before;
             before = upto;
             if constexpr (t.dy == 0) {
               (t.dx == 1 ? ahead1 : ahead2) += share;
             } else {
-              (t.dy == 1 ? next1 : next2)[i + Step * t.dx] += share;
+              below[std::size_t(t.dy - 1)][std::size_t(t.dx + kMaxReach)] += share;
             }
           }(),
           ...);
     }
     (std::make_index_sequence<Kernel::count>{});
+    for (int dy = 1; dy <= Kernel::reach; ++dy) {
+      auto& window = below[std::size_t(dy - 1)];
+      next_rows[std::size_t(dy - 1)][i - kMaxReach * Step] += window[0];
+      for (std::size_t m = 0; m + 1 < window.size(); ++m)
+        window[m] = window[m + 1];
+      window.back() = 0;
+    }
+  }
+  // Still held: the cells last - 1 .. last + 2 of the last pixel, windows already shifted
+  // past it (cells past the edge are padding).
+  for (int dy = 1; dy <= Kernel::reach; ++dy) {
+    const auto& window = below[std::size_t(dy - 1)];
+    for (int m = 0; m + 1 < int(window.size()); ++m)
+      next_rows[std::size_t(dy - 1)][i + (m - kMaxReach) * Step] += window[std::size_t(m)];
   }
 }
 
@@ -204,12 +286,13 @@ void diffuse_row_fixed(std::uint8_t* pixels, int width, Tone* const* rows, const
 template <class Quantiser, int Step>
 void diffuse_row_general(std::uint8_t* pixels, int width, Tone* const* rows, const LevelSet& s,
                          const DiffusionKernel& kernel) {
+  const Quantiser quantise(s);
   for (int n = 0; n < width; ++n) {
     const int i = Step > 0 ? n : width - 1 - n;
     const Tone wanted = s.tone_of_code[pixels[i]] + rows[0][i];
-    const int k = Quantiser::level(s, wanted);
-    pixels[i] = s.code[std::size_t(k)];
-    const Tone residual = wanted - s.tone[std::size_t(k)];
+    const Pick level = quantise(wanted);
+    pixels[i] = level.code;
+    const Tone residual = wanted - level.tone;
     Tone cumulative = 0, before = 0;
     for (const DiffusionTap& t : kernel.taps) {
       cumulative += t.weight;
