@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   commands.push_back(add_clip_command(program));
   commands.push_back(add_clip_line_command(program));
   commands.push_back(add_color_command(program));
+  commands.push_back(add_dither_command(program));
 
   try {
     program.parse(argc, argv);
