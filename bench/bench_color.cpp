@@ -91,6 +91,11 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0) {
 // measured once, after the first repetition, and reported with every one.
 class LabDrawing : public Drawing {
  public:
+  // The input generated and the output allocated before anything is timed.
+  LabDrawing() {
+    (void)w6();
+    (void)shared_lab();
+  }
   // Pixels with a lightness above 0: all but the black ones (about one in 2^24).
   std::uint64_t coverage() const override {
     std::uint64_t n = 0;

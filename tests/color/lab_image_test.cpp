@@ -39,7 +39,8 @@ constexpr int kRedStep = 1;
 #endif
 
 bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
 }
 
 std::vector<std::uint8_t> random_rgb(std::size_t pixels, std::uint64_t seed) {
@@ -190,8 +191,8 @@ TEST(ColorLabImage, SameBitsWhereverThePixelSits) {
       const std::vector<std::uint8_t> part(rgb.begin() + 3 * shift,
                                            rgb.begin() + 3 * (shift + count));
       const std::vector<float> lab = convert_or_fail(part, {});
-      EXPECT_EQ(std::memcmp(lab.data(), all.data() + 3 * shift, sizeof(float) * 3 * count), 0)
-          << count << " pixels from " << shift;
+      const std::vector<float> expected(all.begin() + 3 * shift, all.begin() + 3 * (shift + count));
+      EXPECT_TRUE(same_bits(lab, expected)) << count << " pixels from " << shift;
     }
   }
 }
