@@ -51,7 +51,8 @@ Result<PngInfo> read_png_info(std::span<const std::uint8_t> bytes);
 Result<std::vector<std::uint8_t>> encode_png(const Image& image);
 Result<std::vector<std::uint8_t>> encode_png(const Image& image, const PngEncodeOptions& options);
 // Decodes any PNG that libspng reads (converted to 8-bit RGBA); refuses images larger
-// than kMaxImageSide per side before decoding them.
+// than kMaxImageSide per side before decoding them. A file cut short anywhere, even inside
+// its IEND chunk, is an error.
 Result<Image> decode_png(std::span<const std::uint8_t> bytes);
 
 // Grey files (colour type 0, bit depth 1, 2, 4, 8 or 16) without a tRNS chunk, read
