@@ -173,7 +173,18 @@ void pack_row(std::span<const std::uint8_t> values, int depth, std::uint8_t* out
   }
   const int per_byte = 8 / depth;
   const std::size_t n = values.size();
-  for (std::size_t start = 0, k = 0; start < n; start += std::size_t(per_byte), ++k) {
+  std::size_t whole = n / std::size_t(per_byte);
+  // Whole bytes without the per-sample bounds test: the common case, and the hot loop of
+  // writing a dithered picture.
+  for (std::size_t k = 0; k < whole; ++k) {
+    const std::uint8_t* v = values.data() + k * std::size_t(per_byte);
+    unsigned byte = 0;
+    for (int s = 0; s < per_byte; ++s)
+      byte = byte << depth | v[s];
+    out[k] = std::uint8_t(byte);
+  }
+  for (std::size_t start = whole * std::size_t(per_byte), k = whole; start < n;
+       start += std::size_t(per_byte), ++k) {
     unsigned byte = 0;
     for (int s = 0; s < per_byte; ++s) {
       const std::size_t i = start + std::size_t(s);
@@ -208,17 +219,21 @@ Result<std::vector<std::uint8_t>> encode_one_channel(const GrayImage& values, in
   ihdr.bit_depth = std::uint8_t(depth);
   ihdr.color_type = std::uint8_t(color_type);
   const int h = values.height();
-  const int levels_div = (1 << depth) - 1;
   const bool grey = color_type == SPNG_COLOR_TYPE_GRAYSCALE && depth < 8;
+  // Grey levels back to samples: v = s * 255 / (2^d - 1) exactly, so s = v / step.
+  std::array<std::uint8_t, 256> sample_of{};
+  if (grey) {
+    const int step = 255 / ((1 << depth) - 1);
+    for (int v = 0; v < 256; ++v)
+      sample_of[std::size_t(v)] = std::uint8_t(v / step);
+  }
   std::vector<std::uint8_t> samples(grey ? std::size_t(values.width()) : 0);
   return encode_rows(ihdr, plte, trns, &options, [&](int y, std::uint8_t* buffer) {
     std::span<const std::uint8_t> row = values.row(h - 1 - y);
     if (depth == 8) return row.data();
     if (grey) {
-      // Grey levels back to samples: v = s * 255 / (2^d - 1) exactly, so s = v / step.
-      const int step = 255 / levels_div;
       for (std::size_t i = 0; i < row.size(); ++i)
-        samples[i] = std::uint8_t(row[i] / step);
+        samples[i] = sample_of[row[i]];
       row = samples;
     }
     pack_row(row, depth, buffer);
@@ -276,8 +291,16 @@ Result<std::vector<std::uint8_t>> encode_png_gray(const GrayImage& image, int bi
   }
   if (bit_depth < 8) {
     const int step = 255 / ((1 << bit_depth) - 1);
+    std::array<bool, 256> is_level{};
+    for (int v = 0; v < 256; v += step)
+      is_level[std::size_t(v)] = true;
     for (int j = 0; j < image.height(); ++j) {
       std::span<const std::uint8_t> row = image.row(j);
+      // Branch-free scan of the row; the slow loop below only runs to name a bad pixel.
+      bool all_levels = true;
+      for (std::uint8_t v : row)
+        all_levels &= is_level[v];
+      if (all_levels) continue;
       for (int i = 0; i < image.width(); ++i) {
         if (row[std::size_t(i)] % step != 0) {
           return make_error("grey PNG of bit depth " + std::to_string(bit_depth) + ": pixel (" +
@@ -370,21 +393,12 @@ Result<GrayImage> decode_png_gray(std::span<const std::uint8_t> bytes) {
   }
   auto image = GrayImage::create(int(ihdr.width), int(ihdr.height));
   if (!image) return image.error();
-  std::size_t size = 0;
-  // SPNG_FMT_RAW: samples as the file stores them, 16-bit ones big-endian.
-  if (int rc = spng_decoded_image_size(ctx, SPNG_FMT_RAW, &size)) return spng_failure("decode", rc);
-  std::vector<std::uint8_t> raw(size);
-  if (int rc = spng_decode_image(ctx, raw.data(), size, SPNG_FMT_RAW, 0))
-    return spng_failure("decode", rc);
-  if (Status s = read_to_end(ctx, bytes); !s) return s.error();
-
   const int w = image->width(), h = image->height(), depth = ihdr.bit_depth;
   const std::size_t row_bytes = (std::size_t(w) * std::size_t(depth) + 7) / 8;
-  for (int y = 0; y < h; ++y) {
-    const std::uint8_t* src = raw.data() + std::size_t(y) * row_bytes;
-    std::span<std::uint8_t> dst = image->row(h - 1 - y);
+  // One file row of samples (SPNG_FMT_RAW: as stored, 16-bit ones big-endian) to grey levels.
+  auto convert_row = [&](const std::uint8_t* src, std::span<std::uint8_t> dst) {
     if (depth == 8) {
-      std::memcpy(dst.data(), src, std::size_t(w));
+      if (src != dst.data()) std::memcpy(dst.data(), src, std::size_t(w));
     } else if (depth == 16) {
       for (int i = 0; i < w; ++i) {
         const unsigned s = unsigned(src[2 * std::size_t(i)]) << 8 | src[2 * std::size_t(i) + 1];
@@ -400,7 +414,30 @@ Result<GrayImage> decode_png_gray(std::span<const std::uint8_t> bytes) {
         dst[std::size_t(i)] = std::uint8_t(((byte >> shift) & mask) * unsigned(step));
       }
     }
+  };
+  if (ihdr.interlace_method == 0) {
+    // Row by row, 8-bit rows straight into the image: no second copy of the picture.
+    if (int rc = spng_decode_image(ctx, nullptr, 0, SPNG_FMT_RAW, SPNG_DECODE_PROGRESSIVE))
+      return spng_failure("decode", rc);
+    std::vector<std::uint8_t> row(depth == 8 ? 0 : row_bytes);
+    for (int y = 0; y < h; ++y) {
+      std::span<std::uint8_t> dst = image->row(h - 1 - y);
+      std::uint8_t* target = depth == 8 ? dst.data() : row.data();
+      const int rc = spng_decode_row(ctx, target, row_bytes);
+      if (rc != 0 && !(rc == SPNG_EOI && y == h - 1)) return spng_failure("decode", rc);
+      convert_row(target, dst);
+    }
+  } else {
+    std::size_t size = 0;
+    if (int rc = spng_decoded_image_size(ctx, SPNG_FMT_RAW, &size))
+      return spng_failure("decode", rc);
+    std::vector<std::uint8_t> raw(size);
+    if (int rc = spng_decode_image(ctx, raw.data(), size, SPNG_FMT_RAW, 0))
+      return spng_failure("decode", rc);
+    for (int y = 0; y < h; ++y)
+      convert_row(raw.data() + std::size_t(y) * row_bytes, image->row(h - 1 - y));
   }
+  if (Status s = read_to_end(ctx, bytes); !s) return s.error();
   return image;
 }
 
@@ -408,6 +445,13 @@ Result<std::vector<std::uint8_t>> read_file(const std::string& path) {
   std::FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
   if (!f) return make_error(path + ": " + std::strerror(errno));
   std::vector<std::uint8_t> bytes;
+  // A regular file is read in one go into a buffer of its size: growing a vector chunk by
+  // chunk copies a large file several times over.
+  struct stat info {};
+  if (::fstat(::fileno(f), &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {
+    bytes.resize(std::size_t(info.st_size));
+    bytes.resize(std::fread(bytes.data(), 1, bytes.size(), f));
+  }
   std::uint8_t buffer[1 << 16];
   std::size_t n;
   while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0)
