@@ -198,7 +198,7 @@ Result<Image> chromaticity_diagram(const DiagramOptions& options) {
   for (const color::Gamut& g : options.gamuts)
     if (!finite(g.red) || !finite(g.green) || !finite(g.blue))
       return make_error("gamut " + g.name + " has a non-finite primary");
-  auto image = Image::create(options.width, options.height, kDiagramBackground);
+  auto image = Image::create(options.width, options.height, options.background);
   if (!image) return image.error();
   draw_grid(*image, *frame, false);
   fill_horseshoe(*image, *frame);

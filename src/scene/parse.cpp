@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rastrum/color/cie.hpp"
 #include "rastrum/geometry/transform2d.hpp"
 #include "rastrum/scene/scene.hpp"
 #include "scene/suggest_p.hpp"
@@ -526,6 +527,46 @@ Result<Shape> parse_dither(const json& v, std::string_view path) {
   return Shape{std::move(dither)};
 }
 
+Result<Shape> parse_chromaticity_diagram(const json& v, std::string_view path) {
+  if (auto s =
+          check_keys(v, path, {"type", "region", "gamuts", "background"}, "a chromaticity diagram");
+      !s)
+    return s.error();
+  ChromaticityDiagramShape diagram;
+  auto region = require(v, path, "region");
+  if (!region) return region.error();
+  const std::string region_path = join(path, "region");
+  if (!(*region)->is_array() || (*region)->size() != 4)
+    return expected(region_path, "[xmin, ymin, xmax, ymax]", **region);
+  std::int64_t r[4];
+  for (std::size_t k = 0; k < 4; ++k) {
+    auto n = get_integer((**region)[k], index(region_path, k), -kMaxImageSide, 2 * kMaxImageSide);
+    if (!n) return n.error();
+    r[k] = *n;
+  }
+  if (r[2] - r[0] < 16 || r[3] - r[1] < 16)
+    return fail(region_path,
+                "expected a region at least 16 pixels wide and high, got " + describe(**region));
+  diagram.xmin = r[0], diagram.ymin = r[1], diagram.xmax = r[2], diagram.ymax = r[3];
+  if (const json* gamuts = find(v, "gamuts")) {
+    const std::string gamuts_path = join(path, "gamuts");
+    if (!gamuts->is_array()) return expected(gamuts_path, "an array of gamut names", *gamuts);
+    diagram.gamuts.clear();
+    for (std::size_t k = 0; k < gamuts->size(); ++k) {
+      const json& g = (*gamuts)[k];
+      if (!g.is_string() || !color::find_gamut(g.get_ref<const std::string&>()))
+        return expected(index(gamuts_path, k), "\"srgb\", \"adobe-rgb\" or \"rec2020\"", g);
+      diagram.gamuts.push_back(g.get<std::string>());
+    }
+  }
+  if (const json* background = find(v, "background")) {
+    auto c = get_color(*background, join(path, "background"));
+    if (!c) return c.error();
+    diagram.background = *c;
+  }
+  return Shape{std::move(diagram)};
+}
+
 constexpr Name<raster::LineClipper> kLineClippers[] = {
     {"cohen-sutherland", raster::LineClipper::cohen_sutherland},
     {"liang-barsky", raster::LineClipper::liang_barsky}};
@@ -719,8 +760,9 @@ Result<Shape> parse_group(const json& v, std::string_view path, int depth) {
 
 // Shape types of the format that this version reads but cannot draw yet.
 const Keys kLaterShapeTypes = {"ifs"};
-const Keys kShapeTypes = {"line",          "polyline", "polygon", "flood_fill",
-                          "boundary_fill", "dither",   "clip",    "group"};
+const Keys kShapeTypes = {
+    "line", "polyline", "polygon", "flood_fill", "boundary_fill", "dither", "chromaticity_diagram",
+    "clip", "group"};
 
 // `depth` counts the clips and groups around the shape; bounded, so this recursion is too.
 Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
@@ -736,6 +778,7 @@ Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
   if (name == "flood_fill") return parse_flood_fill(v, path);
   if (name == "boundary_fill") return parse_boundary_fill(v, path);
   if (name == "dither") return parse_dither(v, path);
+  if (name == "chromaticity_diagram") return parse_chromaticity_diagram(v, path);
   if (name == "clip" || name == "group") {
     if (depth >= kMaxNesting)
       return fail(

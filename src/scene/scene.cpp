@@ -13,8 +13,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "rastrum/color/cie.hpp"
 #include "rastrum/geometry/clip_polygon.hpp"
 #include "rastrum/geometry/transform2d.hpp"
+#include "rastrum/plot/chromaticity_diagram.hpp"
 
 namespace rastrum::scene {
 namespace {
@@ -233,6 +235,28 @@ Status draw_dither(Image& image, const DitherShape& s, const Context& c) {
   return {};
 }
 
+// The diagram is drawn at the region's full size and copied in, so a clip window crops it
+// rather than squeezing it.
+Status draw_chromaticity_diagram(Image& image, const ChromaticityDiagramShape& s,
+                                 const Context& c) {
+  plot::DiagramOptions options;
+  options.width = int(s.xmax - s.xmin);
+  options.height = int(s.ymax - s.ymin);
+  options.background = s.background;
+  for (const std::string& name : s.gamuts)
+    options.gamuts.push_back(*color::find_gamut(name));
+  PixelRect r = area_clip(image, c);
+  r.xmin = std::max(r.xmin, s.xmin), r.xmax = std::min(r.xmax, s.xmax - 1);
+  r.ymin = std::max(r.ymin, s.ymin), r.ymax = std::min(r.ymax, s.ymax - 1);
+  if (r.empty()) return {};
+  auto diagram = plot::chromaticity_diagram(options);
+  if (!diagram) return diagram.error();
+  for (std::int64_t j = r.ymin; j <= r.ymax; ++j)
+    for (std::int64_t i = r.xmin; i <= r.xmax; ++i)
+      put_pixel(image.at(int(i), int(j)), diagram->at(int(i - s.xmin), int(j - s.ymin)));
+  return {};
+}
+
 struct Frame {
   std::span<const Shape> shapes;
   std::size_t next;
@@ -267,6 +291,8 @@ Status draw_tree(Image& image, const Shape& root, const std::string& prefix) {
             return draw_boundary_fill(image, s, context);
           } else if constexpr (std::is_same_v<T, DitherShape>) {
             return draw_dither(image, s, context);
+          } else if constexpr (std::is_same_v<T, ChromaticityDiagramShape>) {
+            return draw_chromaticity_diagram(image, s, context);
           } else if constexpr (std::is_same_v<T, ClipShape>) {
             Context inner = context;
             inner.line_clipper = s.line_algorithm;

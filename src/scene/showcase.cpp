@@ -712,6 +712,19 @@ void panel_color_models(std::vector<Shape>& shapes, const PixelRect& area) {
   }
 }
 
+// --- (j) the CIE 1931 chromaticity diagram with three gamuts -----------------------------
+
+void panel_chromaticity(std::vector<Shape>& shapes, const PixelRect& area) {
+  add_card(shapes, area);
+  ChromaticityDiagramShape diagram;
+  constexpr int kInset = 10;
+  diagram.xmin = area.xmin + kInset, diagram.ymin = area.ymin + kInset;
+  diagram.xmax = area.xmax + 1 - kInset, diagram.ymax = area.ymax + 1 - kInset;
+  diagram.gamuts = {"rec2020", "adobe-rgb", "srgb"};
+  diagram.background = kCard;
+  shapes.emplace_back(std::move(diagram));
+}
+
 constexpr int kMargin = 24;
 constexpr int kGap = 20;
 constexpr int kTopHeight = 360;
@@ -756,6 +769,9 @@ const ShowcasePanel kPanels[] = {
      "blue noise, Floyd-Steinberg and serpentine Jarvis-Judice-Ninke, at 2 levels per channel",
      {kMargin, kRow4Bottom, kShowcaseWidth - kMargin - 1, kRow4Top},
      panel_dithering},
+    {"colour: the CIE 1931 chromaticity diagram with the Rec. 2020, Adobe RGB and sRGB gamuts",
+     {kCol1, kRow5Bottom, kCol1 + 319, kRow5Top},
+     panel_chromaticity},
     {"colour models: HSV, the RGB cube, CMYK plates, equal-ratio and equal-step intensities, "
      "mixing in linear light and in code values",
      {kCol2, kRow5Bottom, kShowcaseWidth - kMargin - 1, kRow5Top},

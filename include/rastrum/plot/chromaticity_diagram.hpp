@@ -51,6 +51,8 @@ struct DiagramOptions {
   std::vector<color::Gamut> gamuts;
   // Marked with a black ring around a white disc with a black centre pixel.
   Point2d white = color::kD65White;
+  // Everything outside the horseshoe.
+  Rgba8 background = kDiagramBackground;
 };
 
 // Fails for sizes outside 1..kMaxImageSide and non-finite white or gamut coordinates.

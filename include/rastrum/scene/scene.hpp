@@ -28,6 +28,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
@@ -115,12 +116,25 @@ struct DitherShape {
   friend bool operator==(const DitherShape&, const DitherShape&) = default;
 };
 
+// "type": "chromaticity_diagram": the CIE 1931 xy diagram (docs/cie.md) drawn into the
+// pixels xmin <= i < xmax, ymin <= j < ymax of "region" (integers; groups do not move it,
+// clips narrow it), with the named "gamuts" ("srgb", "adobe-rgb", "rec2020"; default
+// ["srgb"]) and a "background" colour (default "#282828") around the horseshoe.
+struct ChromaticityDiagramShape {
+  std::int64_t xmin = 0, ymin = 0, xmax = 0, ymax = 0;
+  std::vector<std::string> gamuts = {"srgb"};
+  Rgba8 background = {40, 40, 40, 255};
+  friend bool operator==(const ChromaticityDiagramShape&,
+                         const ChromaticityDiagramShape&) = default;
+};
+
 enum class PolygonClipAlgorithm { sutherland_hodgman, weiler_atherton };
 
 struct ClipShape;
 struct GroupShape;
-using Shape = std::variant<LineShape, PolylineShape, PolygonShape, FloodFillShape,
-                           BoundaryFillShape, DitherShape, ClipShape, GroupShape>;
+using Shape =
+    std::variant<LineShape, PolylineShape, PolygonShape, FloodFillShape, BoundaryFillShape,
+                 DitherShape, ChromaticityDiagramShape, ClipShape, GroupShape>;
 
 // Nesting limit of "clip" and "group".
 inline constexpr int kMaxNesting = 32;

@@ -1,10 +1,12 @@
-// The "dither" shape: parsing with errors at their keys, and rendering checked against the
-// halftone module run by hand on the same pixels.
+// The "dither" and "chromaticity_diagram" shapes: parsing with errors at their keys, and
+// rendering checked against the halftone and plot modules run by hand on the same pixels.
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "rastrum/color/cie.hpp"
 #include "rastrum/halftone/method.hpp"
+#include "rastrum/plot/chromaticity_diagram.hpp"
 #include "rastrum/scene/scene.hpp"
 
 namespace rastrum::scene {
@@ -137,6 +139,46 @@ TEST(DitherShape, RegionAndClipWindowLimitThePixels) {
   EXPECT_EQ(render_json(gradient_scene(
                 50, 20, R"({"type":"dither","method":"threshold","region":[60,0,70,5]})")),
             source);
+}
+
+TEST(ChromaticityDiagramShape, IsThePlotModulesPictureCroppedByClips) {
+  plot::DiagramOptions options;
+  options.width = 120;
+  options.height = 130;
+  options.gamuts = {*color::find_gamut("rec2020"), *color::find_gamut("srgb")};
+  options.background = {1, 2, 3, 255};
+  const Image expected = *plot::chromaticity_diagram(options);
+  const Image got = render_json(
+      R"({"canvas":{"width":200,"height":200,"background":"#ff0000"},"shapes":[{"type":"clip",
+      "window":[0,0,150,100],"shapes":[{"type":"chromaticity_diagram","region":[20,10,140,140],
+      "gamuts":["rec2020","srgb"],"background":[1,2,3]}]}]})");
+  for (int j = 0; j < 200; ++j)
+    for (int i = 0; i < 200; ++i) {
+      const bool inside = i >= 20 && i < 140 && j >= 10 && j < 100;
+      const Rgba8 want = inside ? expected.at(i - 20, j - 10) : Rgba8{255, 0, 0, 255};
+      ASSERT_EQ(got.at(i, j), want) << i << "," << j;
+    }
+}
+
+TEST(ChromaticityDiagramShape, ErrorsNameTheKey) {
+  auto scene = [](const std::string& shape) {
+    return R"({"canvas":{"width":8,"height":8},"shapes":[)" + shape + "]}";
+  };
+  EXPECT_EQ(error_of(scene(R"({"type":"chromaticity_diagram"})")),
+            "s.json: shapes[0]: missing key \"region\"");
+  EXPECT_NE(error_of(scene(R"({"type":"chromaticity_diagram","region":[0,0,8,8]})"))
+                .find("at least 16 pixels"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(scene(R"({"type":"chromaticity_diagram","region":[0,0,80,80],"gamuts":["p3"]})"))
+          .find("shapes[0].gamuts[0]: expected"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(scene(R"({"type":"chromaticity_diagram","region":[0,0,80,80],"gamut":["srgb"]})"))
+          .find("did you mean \"gamuts\""),
+      std::string::npos);
+  // Drawn off the canvas: nothing to do, no error.
+  EXPECT_EQ(error_of(scene(R"({"type":"chromaticity_diagram","region":[100,100,200,200]})")), "");
 }
 
 }  // namespace
