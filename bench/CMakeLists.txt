@@ -101,6 +101,11 @@ else()
                  "lcms2 anchor")
 endif()
 
+# rastrum_w7_input: the W7 picture as PGM and PNG files, for bench/w7_end_to_end.sh.
+add_executable(rastrum_w7_input w7_input.cpp)
+target_link_libraries(rastrum_w7_input PRIVATE rastrum::io)
+rastrum_warnings(rastrum_w7_input)
+
 # One iteration of every benchmark, each drawing checked: seconds, for CI.
 if(BUILD_TESTING OR RASTRUM_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND rastrum_bench --smoke)
