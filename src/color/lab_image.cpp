@@ -28,13 +28,15 @@ using V4d = double __attribute__((vector_size(32)));
 using V4f = float __attribute__((vector_size(16)));
 using V4i = std::int32_t __attribute__((vector_size(16)));
 using V4l = std::int64_t __attribute__((vector_size(32)));
+using V8f = float __attribute__((vector_size(32)));
+using V8i = std::int32_t __attribute__((vector_size(32)));
 
 constexpr double kEpsilon = 216.0 / 24389.0;
 constexpr double kKappa = 24389.0 / 27.0;
 // The guess of t^(-1/3) from the bits of float t: with t's bits read as an integer (about
 // 2^23 (log2 t + 127)), subtracting a third of them from this constant divides the
-// exponent by -3. Its worst relative error on [epsilon, 1] is 3.4%; two third-order steps
-// take that to 7e-11.
+// exponent by -3. Its worst relative error on [epsilon, 1] is 3.4%; a third-order step in
+// float takes that to 4e-4, a second one in double to 7e-11.
 constexpr std::int32_t kInverseCbrtMagic = 0x54a23300;
 
 // One channel code's share of X/Xn, Y/Yn and Z/Zn: a pixel's three shares add up to them.
@@ -74,35 +76,60 @@ const LabTables& lab_tables() {
   return v;
 }
 
-// The CIE function f(t): cbrt(t) above epsilon, (kappa t + 16) / 116 at or below it.
-[[gnu::always_inline]] inline V4d lab_f(V4d t) {
-  // The root is taken of max(t, epsilon), so that black (t = 0) never reaches the guess.
-  const V4d clamped = t > splat(kEpsilon) ? t : splat(kEpsilon);
-  const V4f as_float = __builtin_convertvector(clamped, V4f);
-  V4i bits;
-  std::memcpy(&bits, &as_float, sizeof bits);
-  // A third of the bits, through float: exact enough for a first guess.
-  const V4i third =
-      __builtin_convertvector(__builtin_convertvector(bits, V4f) * (1.0f / 3.0f), V4i);
-  const V4i guess_bits = kInverseCbrtMagic - third;
-  V4f guess;
-  std::memcpy(&guess, &guess_bits, sizeof guess);
-  V4d y = __builtin_convertvector(guess, V4d);
-  // y <- y (1 - e)^(-1/3) with e = 1 - t y^3, the series cut after e^2: the relative error
-  // goes from r to about 5 r^3. No division.
-  for (int step = 0; step < 2; ++step) {
-    const V4d e = 1.0 - clamped * (y * y * y);
-    y = y + (y * e) * (1.0 / 3.0 + e * (2.0 / 9.0));
-  }
-  const V4d root = clamped * (y * y);
-  const V4d linear = t * (kKappa / 116.0) + 16.0 / 116.0;
-  return t > splat(kEpsilon) ? root : linear;
+// Lane by lane `when ? a : b`, on the bits (GCC lowers a vector ?: of 32-byte vectors to
+// scalar code when only SSE2 is there).
+[[gnu::always_inline]] inline V4d select(V4l when, V4d a, V4d b) {
+  V4l bits_a, bits_b;
+  std::memcpy(&bits_a, &a, sizeof a);
+  std::memcpy(&bits_b, &b, sizeof b);
+  const V4l bits = (bits_a & when) | (bits_b & ~when);
+  V4d out;
+  std::memcpy(&out, &bits, sizeof out);
+  return out;
 }
 
-// Four pixels (`Stride` bytes apart, red first) to twelve floats.
+// Pixels per step of the kernel.
+constexpr std::size_t kGroup = 8;
+
+// t^(-1/3) of eight values (two vectors of four, already at least epsilon) to a relative
+// error of 4e-4, in float: the guess from the bits, then one third-order step (below).
+[[gnu::always_inline]] inline V8f inverse_cbrt_estimate(V4d low, V4d high) {
+  const V8f t = __builtin_shufflevector(__builtin_convertvector(low, V4f),
+                                        __builtin_convertvector(high, V4f), 0, 1, 2, 3, 4, 5, 6, 7);
+  V8i bits;
+  std::memcpy(&bits, &t, sizeof bits);
+  // A third of the bits, through float: exact enough for a first guess.
+  const V8i third =
+      __builtin_convertvector(__builtin_convertvector(bits, V8f) * (1.0f / 3.0f), V8i);
+  const V8i guess_bits = kInverseCbrtMagic - third;
+  V8f y;
+  std::memcpy(&y, &guess_bits, sizeof y);
+  const V8f e = 1.0f - t * (y * y * y);
+  return y + (y * e) * (1.0f / 3.0f + e * (2.0f / 9.0f));
+}
+
+// The CIE function f(t): cbrt(t) above epsilon, (kappa t + 16) / 116 at or below it, from
+// t, max(t, epsilon) and the estimate of the latter's t^(-1/3).
+[[gnu::always_inline]] inline V4d lab_f(V4d t, V4d clamped, V4f estimate) {
+  V4d y = __builtin_convertvector(estimate, V4d);
+  // y <- y (1 - e)^(-1/3) with e = 1 - t y^3, the series cut after e^2: the relative error
+  // goes from r to about 5 r^3 (here from 4e-4 to 7e-11). No division.
+  const V4d e = 1.0 - clamped * (y * y * y);
+  y = y + (y * e) * (1.0 / 3.0 + e * (2.0 / 9.0));
+  const V4d root = clamped * (y * y);
+  const V4d linear = t * (kKappa / 116.0) + 16.0 / 116.0;
+  return select(t > splat(kEpsilon), root, linear);
+}
+
+// The root is taken of max(t, epsilon), so that black (t = 0) never reaches the guess.
+[[gnu::always_inline]] inline V4d at_least_epsilon(V4d t) {
+  return select(t > splat(kEpsilon), t, splat(kEpsilon));
+}
+
+// The shares of four pixels (`Stride` bytes apart, red first) as X/Xn, Y/Yn, Z/Zn vectors.
 template <int Stride>
-[[gnu::always_inline]] inline void convert_four(const std::uint8_t* src, float* dst,
-                                                const LabTables& tables) {
+[[gnu::always_inline]] inline void load_four(const std::uint8_t* src, const LabTables& tables,
+                                             V4d& x, V4d& y, V4d& z) {
   V4d share[4];
   for (int k = 0; k < 4; ++k) {
     const std::uint8_t* p = src + k * Stride;
@@ -115,14 +142,16 @@ template <int Stride>
   const V4d xz23 = __builtin_shuffle(share[2], share[3], even);
   const V4d y01 = __builtin_shuffle(share[0], share[1], odd);
   const V4d y23 = __builtin_shuffle(share[2], share[3], odd);
-  const V4d fx = lab_f(__builtin_shuffle(xz01, xz23, low));
-  const V4d fy = lab_f(__builtin_shuffle(y01, y23, low));
-  const V4d fz = lab_f(__builtin_shuffle(xz01, xz23, high));
+  x = __builtin_shuffle(xz01, xz23, low);
+  y = __builtin_shuffle(y01, y23, low);
+  z = __builtin_shuffle(xz01, xz23, high);
+}
 
+// f of four pixels' channels to twelve floats L a b L | a b L a | b L a b.
+[[gnu::always_inline]] inline void store_four(V4d fx, V4d fy, V4d fz, float* dst) {
   const V4f l = __builtin_convertvector(116.0 * fy - 16.0, V4f);
   const V4f a = __builtin_convertvector(500.0 * (fx - fy), V4f);
   const V4f b = __builtin_convertvector(200.0 * (fy - fz), V4f);
-  // Channel-major back to L a b L | a b L a | b L a b.
   const V4f la01 = __builtin_shuffle(l, a, V4i{0, 4, 1, 5});
   const V4f ab12 = __builtin_shuffle(a, b, V4i{1, 5, 2, 6});
   const V4f la33 = __builtin_shuffle(l, a, V4i{3, 7, 3, 7});
@@ -134,11 +163,37 @@ template <int Stride>
   std::memcpy(dst + 8, &out2, sizeof out2);
 }
 
+[[gnu::always_inline]] inline V4f low_half(V8f v) {
+  return __builtin_shufflevector(v, v, 0, 1, 2, 3);
+}
+[[gnu::always_inline]] inline V4f high_half(V8f v) {
+  return __builtin_shufflevector(v, v, 4, 5, 6, 7);
+}
+
+// Eight pixels to 24 floats. Every lane sees the same operations, so a pixel's result does
+// not depend on its neighbours or its place in the group.
+template <int Stride>
+[[gnu::always_inline]] inline void convert_eight(const std::uint8_t* src, float* dst,
+                                                 const LabTables& tables) {
+  V4d x0, y0, z0, x1, y1, z1;
+  load_four<Stride>(src, tables, x0, y0, z0);
+  load_four<Stride>(src + 4 * Stride, tables, x1, y1, z1);
+  const V4d cx0 = at_least_epsilon(x0), cy0 = at_least_epsilon(y0), cz0 = at_least_epsilon(z0);
+  const V4d cx1 = at_least_epsilon(x1), cy1 = at_least_epsilon(y1), cz1 = at_least_epsilon(z1);
+  const V8f ex = inverse_cbrt_estimate(cx0, cx1);
+  const V8f ey = inverse_cbrt_estimate(cy0, cy1);
+  const V8f ez = inverse_cbrt_estimate(cz0, cz1);
+  store_four(lab_f(x0, cx0, low_half(ex)), lab_f(y0, cy0, low_half(ey)),
+             lab_f(z0, cz0, low_half(ez)), dst);
+  store_four(lab_f(x1, cx1, high_half(ex)), lab_f(y1, cy1, high_half(ey)),
+             lab_f(z1, cz1, high_half(ez)), dst + 12);
+}
+
 template <int Stride>
 [[gnu::always_inline]] inline void convert_groups(const std::uint8_t* src, float* dst,
                                                   std::size_t groups, const LabTables& tables) {
   for (std::size_t g = 0; g < groups; ++g)
-    convert_four<Stride>(src + g * 4 * Stride, dst + g * 12, tables);
+    convert_eight<Stride>(src + g * kGroup * Stride, dst + g * kGroup * 3, tables);
 }
 
 using GroupsKernel = void (*)(const std::uint8_t*, float*, std::size_t, const LabTables&);
@@ -185,17 +240,17 @@ struct Job {
   GroupsKernel packed_kernel = nullptr;  // the stride-3 kernel, for the last pixels
 };
 
-// Pixels [first, first + count) of the job; `first` is a multiple of 4.
+// Pixels [first, first + count) of the job; `first` is a multiple of kGroup.
 void convert_range(const Job& job, std::size_t first, std::size_t count) {
   const LabTables& tables = lab_tables();
-  const std::size_t groups = count / 4;
+  const std::size_t groups = count / kGroup;
   job.kernel(job.src + first * job.stride, job.dst + first * 3, groups, tables);
-  const std::size_t done = groups * 4;
+  const std::size_t done = groups * kGroup;
   if (done == count) return;
-  // The last one to three pixels go through the same kernel from a padded copy, so they
+  // The last one to seven pixels go through the same kernel from a padded copy, so they
   // get the same bits as they would inside a group.
-  std::array<std::uint8_t, 12> rgb{};
-  std::array<float, 12> lab{};
+  std::array<std::uint8_t, 3 * kGroup> rgb{};
+  std::array<float, 3 * kGroup> lab{};
   const std::size_t rest = count - done;
   for (std::size_t k = 0; k < rest; ++k) {
     const std::uint8_t* p = job.src + (first + done + k) * job.stride;
@@ -219,9 +274,9 @@ int worker_count(int requested, std::size_t pixels) {
 }
 
 void run_job(const Job& job, int threads) {
-  const std::size_t groups = job.pixels / 4;
+  const std::size_t groups = job.pixels / kGroup;
   // Chunk k holds groups [k G / n, (k + 1) G / n); the last chunk also takes the tail.
-  auto chunk_start = [&](int k) { return groups * static_cast<std::size_t>(k) / threads * 4; };
+  auto chunk_start = [&](int k) { return groups * static_cast<std::size_t>(k) / threads * kGroup; };
   auto run_chunk = [&](int k) {
     const std::size_t first = chunk_start(k);
     const std::size_t end = k + 1 == threads ? job.pixels : chunk_start(k + 1);

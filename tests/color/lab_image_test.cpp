@@ -178,7 +178,8 @@ TEST(ColorLabImage, SameBitsForEveryThreadCount) {
 }
 
 TEST(ColorLabImage, SameBitsWhereverThePixelSits) {
-  // Each pixel alone (the tail path) and at every offset of a group of four.
+  // Each pixel alone (the tail path), and every length up to two groups of eight plus one
+  // from every offset within a group.
   const std::vector<std::uint8_t> rgb = random_rgb(4099, 6);
   const std::vector<float> all = convert_or_fail(rgb, {});
   for (std::size_t p = 0; p < 4099; p += 37) {
@@ -186,8 +187,8 @@ TEST(ColorLabImage, SameBitsWhereverThePixelSits) {
     const std::vector<float> lab = convert_or_fail(alone, {});
     EXPECT_EQ(std::memcmp(lab.data(), all.data() + 3 * p, sizeof(float) * 3), 0) << p;
   }
-  for (std::size_t count = 0; count <= 9; ++count) {
-    for (std::size_t shift = 0; shift < 4; ++shift) {
+  for (std::size_t count = 0; count <= 17; ++count) {
+    for (std::size_t shift = 0; shift < 8; ++shift) {
       const std::vector<std::uint8_t> part(rgb.begin() + 3 * shift,
                                            rgb.begin() + 3 * (shift + count));
       const std::vector<float> lab = convert_or_fail(part, {});

@@ -1,7 +1,8 @@
 // Fast bulk conversion of 8-bit sRGB pixels to CIE L*a*b* in single precision, with the
 // D65 white and the constants of models.hpp. Each channel's code selects a precomputed
 // contribution to X/Xn, Y/Yn and Z/Zn, so a pixel costs three table reads, two vector adds
-// and three cube roots (an iteration in double precision from a bit-level first guess).
+// and three cube roots (a bit-level first guess refined by one step in float and one in
+// double, no division).
 //
 // Accuracy: over all 2^24 colours, every channel is within 1e-4 of the double-precision
 // path (convert(Model::srgb, Model::lab, code / 255)); the error left is essentially the
