@@ -96,6 +96,14 @@ Result<GrayImage> dither_to_palette(const Image& image, std::span<const Rgba8> p
   return halftone::quantize(image, palette, metric);
 }
 
+// Error diffusion and random thresholds leave no repeats for zlib to find beyond runs.
+io::PngEncodeOptions encode_options(const halftone::DitherSpec& spec) {
+  io::PngEncodeOptions options;
+  if (halftone::method_kernel(spec.method) || spec.method == halftone::DitherMethod::random)
+    options.strategy = io::PngStrategy::run_length;
+  return options;
+}
+
 // The smallest PNG grey bit depth whose levels are exactly `levels` (1, 2 or 4 bits hold
 // 2, 4 or 16 levels at the same 8-bit values); 8 otherwise.
 int gray_bit_depth(int levels) {
@@ -183,7 +191,7 @@ int run_dither(DitherArgs& args) {
     if (!gray) return fail(kExitInvalid, name + ": " + gray.error().message);
     if (Status s = halftone::dither(*gray, args.spec); !s) return fail(kExitInvalid, s.message());
     const int depth = gray_bit_depth(args.spec.levels);
-    png = io::encode_png_gray(*gray, depth);
+    png = io::encode_png_gray(*gray, depth, encode_options(args.spec));
   } else {
     auto image = io::decode_png(*bytes);
     if (!image) return fail(kExitInvalid, name + ": " + image.error().message);
@@ -196,7 +204,7 @@ int run_dither(DitherArgs& args) {
       }
       auto indices = dither_to_palette(*image, colours, args.spec);
       if (!indices) return fail(kExitInvalid, indices.error().message);
-      png = io::encode_png_indexed(*indices, colours);
+      png = io::encode_png_indexed(*indices, colours, encode_options(args.spec));
     } else {
       if (Status s = halftone::dither(*image, args.spec); !s)
         return fail(kExitInvalid, s.message());

@@ -1,6 +1,7 @@
 #include "rastrum/io/png.hpp"
 
 #include <spng.h>
+#include <zlib.h>
 
 #include <array>
 #include <cerrno>
@@ -113,6 +114,9 @@ Status apply_options(spng_ctx* ctx, const PngEncodeOptions& options, bool packed
     return make_error("PNG compression level must be in 0..9, got " + std::to_string(level));
   }
   if (int rc = spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, level))
+    return spng_failure("options", rc);
+  const int strategy = options.strategy == PngStrategy::run_length ? Z_RLE : Z_DEFAULT_STRATEGY;
+  if (int rc = spng_set_option(ctx, SPNG_IMG_COMPRESSION_STRATEGY, strategy))
     return spng_failure("options", rc);
   const bool unfiltered = options.filter == PngFilter::none ||
                           (options.filter == PngFilter::automatic && packed_or_indexed);

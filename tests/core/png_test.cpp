@@ -165,11 +165,14 @@ TEST(PngGray, EveryEncodeOptionRoundTrips) {
     for (io::PngFilter filter :
          {io::PngFilter::automatic, io::PngFilter::none, io::PngFilter::adaptive}) {
       for (int depth : {1, 8}) {
-        auto bytes = io::encode_png_gray(img, depth, {level, filter});
-        ASSERT_TRUE(bytes.ok());
-        auto back = io::decode_png_gray(*bytes);
-        ASSERT_TRUE(back.ok());
-        EXPECT_EQ(*back, img);
+        for (io::PngStrategy strategy :
+             {io::PngStrategy::default_search, io::PngStrategy::run_length}) {
+          auto bytes = io::encode_png_gray(img, depth, {level, filter, strategy});
+          ASSERT_TRUE(bytes.ok());
+          auto back = io::decode_png_gray(*bytes);
+          ASSERT_TRUE(back.ok());
+          EXPECT_EQ(*back, img);
+        }
       }
     }
   }

@@ -26,11 +26,22 @@ enum class PngFilter {
 // level 6 for a file under 1% larger), level 6 for the rest.
 inline constexpr int kPngAutomaticLevel = -1;
 
+// How zlib looks for repeats. Error-diffused pictures have almost none: for them run-length
+// matching is as small as the default search and about three times quicker (a 4096 x 4096
+// Floyd-Steinberg picture at 1 bit: 1.64 MB either way, 34 ms against 109 ms at level 3),
+// while tiled patterns (ordered dithering, halftone cells) and flat palette images need the
+// default search to stay small.
+enum class PngStrategy {
+  default_search,  // zlib's Z_DEFAULT_STRATEGY
+  run_length,      // Z_RLE: matches at distance 1 only
+};
+
 struct PngEncodeOptions {
   int compression_level = kPngAutomaticLevel;  // or a zlib level, 0 (stored) .. 9 (smallest)
   PngFilter filter = PngFilter::automatic;
+  PngStrategy strategy = PngStrategy::default_search;
   // The quickest useful settings: zlib level 1, no filtering.
-  static PngEncodeOptions fastest() { return {1, PngFilter::none}; }
+  static PngEncodeOptions fastest() { return {1, PngFilter::none, PngStrategy::default_search}; }
 };
 
 enum class PngColorType { gray, gray_alpha, rgb, rgba, indexed };
