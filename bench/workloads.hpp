@@ -11,8 +11,9 @@
 // the library it drives (rastrum samples pixel (i, j) at the integer point (i, j), so it
 // gets x - 0.5; OpenCV likewise; cairo takes them as they are).
 //
-// Implemented: W1, W2, W4, W5. W3, W6, W7 and W8 are to be added here, in the same style
-// (one generator function per workload, its own Rng, draws in the written order).
+// Implemented: W1, W2, W4, W5, W6, W7 (W8 is generated in bench_clip_polygon.cpp). W3 is to
+// be added here, in the same style (one generator function per workload, its own Rng,
+// draws in the written order).
 #pragma once
 
 #include <array>
