@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstring>
 #include <string>
@@ -11,10 +12,10 @@
 #include "rastrum/color/lab8.hpp"
 #include "rastrum/color/models.hpp"
 
-// The kernel is written once with GCC vector extensions and compiled twice, for AVX2 and
-// for the SSE2 baseline. Only correctly rounded IEEE operations are used (no fused
-// multiply-add: the build compiles this file with -ffp-contract=off), in the same order
-// on both paths, so both give the same bits.
+// The kernel is written once with the vector extensions that GCC (12 on) and clang share
+// and compiled twice, for AVX2 and for the SSE2 baseline. Only correctly rounded IEEE
+// operations are used (no fused multiply-add: the build compiles this file with
+// -ffp-contract=off), in the same order on both paths, so both give the same bits.
 
 // The helpers below pass 32-byte vectors by value; they are internal and always inlined,
 // so the calling convention that GCC warns about never applies. (GCC reports it at the end
@@ -79,13 +80,8 @@ const LabTables& lab_tables() {
 // Lane by lane `when ? a : b`, on the bits (GCC lowers a vector ?: of 32-byte vectors to
 // scalar code when only SSE2 is there).
 [[gnu::always_inline]] inline V4d select(V4l when, V4d a, V4d b) {
-  V4l bits_a, bits_b;
-  std::memcpy(&bits_a, &a, sizeof a);
-  std::memcpy(&bits_b, &b, sizeof b);
-  const V4l bits = (bits_a & when) | (bits_b & ~when);
-  V4d out;
-  std::memcpy(&out, &bits, sizeof out);
-  return out;
+  const V4l bits = (std::bit_cast<V4l>(a) & when) | (std::bit_cast<V4l>(b) & ~when);
+  return std::bit_cast<V4d>(bits);
 }
 
 // Pixels per step of the kernel.
@@ -96,14 +92,12 @@ constexpr std::size_t kGroup = 8;
 [[gnu::always_inline]] inline V8f inverse_cbrt_estimate(V4d low, V4d high) {
   const V8f t = __builtin_shufflevector(__builtin_convertvector(low, V4f),
                                         __builtin_convertvector(high, V4f), 0, 1, 2, 3, 4, 5, 6, 7);
-  V8i bits;
-  std::memcpy(&bits, &t, sizeof bits);
+  const V8i bits = std::bit_cast<V8i>(t);
   // A third of the bits, through float: exact enough for a first guess.
   const V8i third =
       __builtin_convertvector(__builtin_convertvector(bits, V8f) * (1.0f / 3.0f), V8i);
   const V8i guess_bits = kInverseCbrtMagic - third;
-  V8f y;
-  std::memcpy(&y, &guess_bits, sizeof y);
+  const V8f y = std::bit_cast<V8f>(guess_bits);
   const V8f e = 1.0f - t * (y * y * y);
   return y + (y * e) * (1.0f / 3.0f + e * (2.0f / 9.0f));
 }
@@ -136,15 +130,13 @@ template <int Stride>
     share[k] = load(tables.red[p[0]]) + load(tables.green[p[1]]) + load(tables.blue[p[2]]);
   }
   // Pixel-major (x, y, z, -) vectors to channel-major ones.
-  const V4l even = {0, 4, 2, 6}, odd = {1, 5, 3, 7};
-  const V4l low = {0, 1, 4, 5}, high = {2, 3, 6, 7};
-  const V4d xz01 = __builtin_shuffle(share[0], share[1], even);
-  const V4d xz23 = __builtin_shuffle(share[2], share[3], even);
-  const V4d y01 = __builtin_shuffle(share[0], share[1], odd);
-  const V4d y23 = __builtin_shuffle(share[2], share[3], odd);
-  x = __builtin_shuffle(xz01, xz23, low);
-  y = __builtin_shuffle(y01, y23, low);
-  z = __builtin_shuffle(xz01, xz23, high);
+  const V4d xz01 = __builtin_shufflevector(share[0], share[1], 0, 4, 2, 6);
+  const V4d xz23 = __builtin_shufflevector(share[2], share[3], 0, 4, 2, 6);
+  const V4d y01 = __builtin_shufflevector(share[0], share[1], 1, 5, 3, 7);
+  const V4d y23 = __builtin_shufflevector(share[2], share[3], 1, 5, 3, 7);
+  x = __builtin_shufflevector(xz01, xz23, 0, 1, 4, 5);
+  y = __builtin_shufflevector(y01, y23, 0, 1, 4, 5);
+  z = __builtin_shufflevector(xz01, xz23, 2, 3, 6, 7);
 }
 
 // f of four pixels' channels to twelve floats L a b L | a b L a | b L a b.
@@ -152,12 +144,12 @@ template <int Stride>
   const V4f l = __builtin_convertvector(116.0 * fy - 16.0, V4f);
   const V4f a = __builtin_convertvector(500.0 * (fx - fy), V4f);
   const V4f b = __builtin_convertvector(200.0 * (fy - fz), V4f);
-  const V4f la01 = __builtin_shuffle(l, a, V4i{0, 4, 1, 5});
-  const V4f ab12 = __builtin_shuffle(a, b, V4i{1, 5, 2, 6});
-  const V4f la33 = __builtin_shuffle(l, a, V4i{3, 7, 3, 7});
-  const V4f out0 = __builtin_shuffle(la01, b, V4i{0, 1, 4, 2});
-  const V4f out1 = __builtin_shuffle(ab12, l, V4i{0, 1, 6, 2});
-  const V4f out2 = __builtin_shuffle(b, la33, V4i{2, 4, 5, 3});
+  const V4f la01 = __builtin_shufflevector(l, a, 0, 4, 1, 5);
+  const V4f ab12 = __builtin_shufflevector(a, b, 1, 5, 2, 6);
+  const V4f la33 = __builtin_shufflevector(l, a, 3, 7, 3, 7);
+  const V4f out0 = __builtin_shufflevector(la01, b, 0, 1, 4, 2);
+  const V4f out1 = __builtin_shufflevector(ab12, l, 0, 1, 6, 2);
+  const V4f out2 = __builtin_shufflevector(b, la33, 2, 4, 5, 3);
   std::memcpy(dst, &out0, sizeof out0);
   std::memcpy(dst + 4, &out1, sizeof out1);
   std::memcpy(dst + 8, &out2, sizeof out2);
