@@ -33,6 +33,7 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -71,25 +71,6 @@ bool on_closed_polygon_boundary(std::span<const Point2d> v, Point2d p) {
   return false;
 }
 
-Matrix3 inverse(const Matrix3& m, double& det) {
-  const double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
-  const double c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
-  const double c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
-  det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
-  return {{{c00 / det, (m[0][2] * m[2][1] - m[0][1] * m[2][2]) / det,
-            (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / det},
-           {c01 / det, (m[0][0] * m[2][2] - m[0][2] * m[2][0]) / det,
-            (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / det},
-           {c02 / det, (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / det,
-            (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / det}}};
-}
-
-Triple multiply(const Matrix3& m, const Triple& v) {
-  return {m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
-          m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-          m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]};
-}
-
 // Sum of S(l) * cmf(l) over the 1 nm grid (k = 1), S interpolated linearly between samples.
 Result<Triple> raw_integral(std::span<const SpectralSample> s, const char* what) {
   const std::string name = what;
@@ -411,11 +392,10 @@ Result<Matrix3> gamut_rgb_to_xyz_matrix(const Gamut& gamut) {
   auto unit_y = [](Point2d p) { return Triple{p.x / p.y, 1.0, (1 - p.x - p.y) / p.y}; };
   const Triple r = unit_y(gamut.red), g = unit_y(gamut.green), b = unit_y(gamut.blue);
   const Matrix3 primaries = {{{r[0], g[0], b[0]}, {r[1], g[1], b[1]}, {r[2], g[2], b[2]}}};
-  double det = 0;
-  const Matrix3 inv = inverse(primaries, det);
+  const double det = determinant(primaries);
   if (!(std::fabs(det) > 0) || !std::isfinite(det))
     return make_error("the primaries of " + gamut.name + " give a singular matrix");
-  const Triple scale = multiply(inv, unit_y(gamut.white));
+  const Triple scale = multiply(inverse(primaries), unit_y(gamut.white));
   Matrix3 m{};
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j)

@@ -7,26 +7,6 @@
 namespace rastrum::color {
 namespace {
 
-constexpr Triple multiply(const Matrix3& m, const Triple& v) {
-  return {m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
-          m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-          m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]};
-}
-
-// Inverse by cofactors; the matrices inverted here are far from singular.
-constexpr Matrix3 inverse(const Matrix3& m) {
-  const double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
-  const double c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
-  const double c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
-  const double det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
-  return {{{c00 / det, (m[0][2] * m[2][1] - m[0][1] * m[2][2]) / det,
-            (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / det},
-           {c01 / det, (m[0][0] * m[2][2] - m[0][2] * m[2][0]) / det,
-            (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / det},
-           {c02 / det, (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / det,
-            (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / det}}};
-}
-
 // XYZ (with Y = 1) of chromaticity (x, y).
 constexpr Triple xyz_of_chromaticity(double x, double y) {
   return {x / y, 1.0, (1.0 - x - y) / y};

@@ -44,6 +44,14 @@ bool is_power_of_two(int n) {
   return n > 0 && (n & (n - 1)) == 0;
 }
 
+DiffusionOptions diffusion_options(const DitherSpec& spec) {
+  DiffusionOptions options;
+  options.levels = spec.levels;
+  options.serpentine = spec.serpentine;
+  options.linear_light = spec.linear_light;
+  return options;
+}
+
 }  // namespace
 
 std::span<const DitherMethod> dither_methods() {
@@ -122,13 +130,8 @@ Status check_spec(const DitherSpec& spec) {
 
 Status dither(Image& image, const DitherSpec& spec) {
   if (Status s = check_spec(spec); !s) return s;
-  if (auto kernel = method_kernel(spec.method)) {
-    DiffusionOptions options;
-    options.levels = spec.levels;
-    options.serpentine = spec.serpentine;
-    options.linear_light = spec.linear_light;
-    return error_diffuse(image, diffusion_kernel(*kernel), options);
-  }
+  if (auto kernel = method_kernel(spec.method))
+    return error_diffuse(image, diffusion_kernel(*kernel), diffusion_options(spec));
   switch (spec.method) {
     case DitherMethod::threshold:
       return threshold(image, spec.levels);
@@ -154,13 +157,8 @@ Status dither(Image& image, const DitherSpec& spec) {
 Status dither(GrayImage& image, const DitherSpec& spec) {
   if (Status s = check_spec(spec); !s) return s;
   // Error diffusion has a grey path of its own, a quarter of the memory traffic.
-  if (auto kernel = method_kernel(spec.method)) {
-    DiffusionOptions options;
-    options.levels = spec.levels;
-    options.serpentine = spec.serpentine;
-    options.linear_light = spec.linear_light;
-    return error_diffuse(image, diffusion_kernel(*kernel), options);
-  }
+  if (auto kernel = method_kernel(spec.method))
+    return error_diffuse(image, diffusion_kernel(*kernel), diffusion_options(spec));
   Image rgba = to_rgba(image);
   if (Status s = dither(rgba, spec); !s) return s;
   image = to_gray(rgba);

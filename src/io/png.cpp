@@ -25,22 +25,9 @@ Error spng_failure(const char* what, int code) {
   return make_error(std::string("PNG ") + what + ": " + spng_strerror(code));
 }
 
-// CRC-32 of the PNG specification (ISO 3309 polynomial, reflected).
+// CRC-32 of the PNG specification (zlib's, the same polynomial).
 std::uint32_t crc32_of(std::span<const std::uint8_t> data) {
-  static const auto table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t n = 0; n < 256; ++n) {
-      std::uint32_t c = n;
-      for (int k = 0; k < 8; ++k)
-        c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  std::uint32_t c = 0xffffffffu;
-  for (std::uint8_t b : data)
-    c = table[(c ^ b) & 0xffu] ^ (c >> 8);
-  return c ^ 0xffffffffu;
+  return std::uint32_t(::crc32(::crc32(0L, Z_NULL, 0), data.data(), uInt(data.size())));
 }
 
 // libspng reads the header fields without waiting for their CRC; a header is only valid

@@ -23,6 +23,6 @@ rastrum_warnings(rastrum_fuzz_wkt)
 #   ./build-fuzz/bin/rastrum_fuzz_png -dict=tests/fuzz/png.dict -max_total_time=60 \
 #       CORPUS_COPY tests/fuzz/corpus-png
 add_executable(rastrum_fuzz_png fuzz_png.cpp)
-target_link_libraries(rastrum_fuzz_png PRIVATE rastrum::io)
+target_link_libraries(rastrum_fuzz_png PRIVATE rastrum::io PkgConfig::ZLIB)
 target_link_options(rastrum_fuzz_png PRIVATE -fsanitize=fuzzer)
 rastrum_warnings(rastrum_fuzz_png)

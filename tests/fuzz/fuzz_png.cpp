@@ -4,11 +4,12 @@
 // of stopping at the checksum. What decodes must agree between the readers: the header
 // matches the image, a grey image equals the RGBA reading of the same file, and re-encoding
 // it gives it back.
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
+
+#include <zlib.h>
 
 #include "rastrum/core/gray_image.hpp"
 #include "rastrum/io/png.hpp"
@@ -18,20 +19,7 @@ namespace {
 using namespace rastrum;
 
 std::uint32_t crc32_of(const std::uint8_t* data, std::size_t size) {
-  static const auto table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t n = 0; n < 256; ++n) {
-      std::uint32_t c = n;
-      for (int k = 0; k < 8; ++k)
-        c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  std::uint32_t c = 0xffffffffu;
-  for (std::size_t k = 0; k < size; ++k)
-    c = table[(c ^ data[k]) & 0xffu] ^ (c >> 8);
-  return c ^ 0xffffffffu;
+  return std::uint32_t(::crc32(::crc32(0L, Z_NULL, 0), data, uInt(size)));
 }
 
 // The same bytes with the CRC of every chunk that lies wholly inside them rewritten.

@@ -24,6 +24,31 @@ namespace rastrum::color {
 using Triple = std::array<double, 3>;
 using Matrix3 = std::array<std::array<double, 3>, 3>;
 
+// Matrix times column vector.
+constexpr Triple multiply(const Matrix3& m, const Triple& v) {
+  return {m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
+          m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
+          m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]};
+}
+constexpr double determinant(const Matrix3& m) {
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) +
+         m[0][1] * (m[1][2] * m[2][0] - m[1][0] * m[2][2]) +
+         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+// Inverse by cofactors (callers check the determinant when the matrix may be singular).
+constexpr Matrix3 inverse(const Matrix3& m) {
+  const double det = determinant(m);
+  return {{{(m[1][1] * m[2][2] - m[1][2] * m[2][1]) / det,
+            (m[0][2] * m[2][1] - m[0][1] * m[2][2]) / det,
+            (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / det},
+           {(m[1][2] * m[2][0] - m[1][0] * m[2][2]) / det,
+            (m[0][0] * m[2][2] - m[0][2] * m[2][0]) / det,
+            (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / det},
+           {(m[1][0] * m[2][1] - m[1][1] * m[2][0]) / det,
+            (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / det,
+            (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / det}}};
+}
+
 // Chromaticity of the D65 white used throughout.
 inline constexpr double kWhiteX = 0.3127;
 inline constexpr double kWhiteY = 0.3290;
