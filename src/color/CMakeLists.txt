@@ -11,7 +11,7 @@ add_custom_command(
   COMMENT "Embedding the CIE 1931 colour-matching functions"
   VERBATIM)
 rastrum_module(color SOURCES models.cpp lab8.cpp perception.cpp cie.cpp ${RASTRUM_CMF_SOURCE}
-  lab_image.cpp DEPS rastrum_core)
+  lab_image.cpp DEPS rastrum_core PRIVATE_DEPS Threads::Threads)
 # The SIMD paths of the bulk Lab conversion give the same bits only without fused
 # multiply-adds (which -march flags could otherwise bring in on one path only).
 set_source_files_properties(lab_image.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
