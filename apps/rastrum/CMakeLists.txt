@@ -1,7 +1,8 @@
 find_package(CLI11 REQUIRED)
 # One file per subcommand; main.cpp parses the command line and dispatches.
 add_executable(rastrum_cli main.cpp progress.cpp render_command.cpp clip_command.cpp
-                           clip_line_command.cpp color_command.cpp dither_command.cpp)
+                           clip_line_command.cpp color_command.cpp dither_command.cpp
+                           ifs_command.cpp)
 set_target_properties(rastrum_cli PROPERTIES OUTPUT_NAME rastrum)
 target_compile_definitions(rastrum_cli PRIVATE RASTRUM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rastrum_cli PRIVATE rastrum::rastrum CLI11::CLI11)

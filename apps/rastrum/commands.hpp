@@ -24,5 +24,6 @@ Command add_clip_command(CLI::App& program);
 Command add_clip_line_command(CLI::App& program);
 Command add_color_command(CLI::App& program);
 Command add_dither_command(CLI::App& program);
+Command add_ifs_command(CLI::App& program);
 
 }  // namespace rastrum::cli

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   commands.push_back(add_clip_line_command(program));
   commands.push_back(add_color_command(program));
   commands.push_back(add_dither_command(program));
+  commands.push_back(add_ifs_command(program));
 
   try {
     program.parse(argc, argv);
