@@ -166,11 +166,16 @@ int run_ifs_dimension(const DimensionArgs& args) {
   if (Status s = fractal::check_contractive(spec->ifs); !s) return fail(kExitInvalid, s.message());
 
   std::vector<Mat3> maps;
-  for (const fractal::IfsMap& map : spec->ifs.maps)
+  std::optional<std::size_t> not_similar;
+  for (const fractal::IfsMap& map : spec->ifs.maps) {
+    if (!not_similar && !fractal::is_similarity(map.transform)) not_similar = maps.size();
     maps.push_back(map.transform);
+  }
   auto similarity = fractal::similarity_dimension(maps);
   if (!spec->ifs.condensation.empty())
     std::printf("similarity dimension: none (the system has a condensation set)\n");
+  else if (not_similar)
+    std::printf("similarity dimension: none (map %zu is not a similarity)\n", *not_similar);
   else if (similarity)
     std::printf("similarity dimension: %.15g\n", *similarity);
   else

@@ -74,7 +74,9 @@ struct BoxCountResult {
 };
 
 // The nonzero pixels of `set` are the set. Fails when it has none, or when fewer than
-// min_fit_sizes sizes lie in the candidate range (a set a few pixels wide).
+// min_fit_sizes sizes lie in the candidate range (a set a few pixels wide). Needs a
+// summed-area table of 4 bytes per pixel; with the default offsets it tests about 4 boxes
+// per pixel in all, whatever the set.
 Result<BoxCountResult> box_count(const GrayImage& set, const BoxCountOptions& options = {});
 
 // Points are binned into a resolution x resolution grid over their bounding square, then
