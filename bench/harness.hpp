@@ -69,5 +69,6 @@ void register_clip_line_cases();
 void register_clip_polygon_cases();
 void register_color_cases();
 void register_dither_cases();
+void register_fractal_cases();
 
 }  // namespace rastrum_bench
