@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "rastrum/raster/polygon.hpp"
 #include "support/splitmix.hpp"
 
 namespace rastrum::fractal {
@@ -140,6 +141,39 @@ TEST(Weights, AreaIsDeterminantWithAFloorAndProbabilitiesWin) {
     EXPECT_DOUBLE_EQ(v, 0.25);
   const auto fern = map_probabilities(*ifs_preset("fern"), MapWeights::equal);
   EXPECT_NEAR((*fern)[1], 0.85, 1e-15);
+}
+
+// Pixels of a scan-converted polygon (the raster module's fill).
+std::int64_t pixel_count(const std::vector<Point2d>& polygon) {
+  std::int64_t n = 0;
+  const raster::Contour contour = polygon;
+  const Status s = raster::scan_polygon(
+      std::span<const raster::Contour>(&contour, 1), PixelRect{-2000, -2000, 2000, 2000},
+      raster::PolygonOptions{}, [&n](raster::Span span) { n += span.x1 - span.x0; });
+  EXPECT_TRUE(s.ok());
+  return n;
+}
+
+TEST(Weights, DeterminantIsTheAreaFactor) {
+  // The area weight's premise, measured: a 300 x 300 square and its image under a random
+  // affine map, both filled; the pixel counts differ by the factor |det|, up to the
+  // boundary pixels (at most the perimeter plus a few).
+  Rng rng{21};
+  constexpr double kSide = 300;
+  const std::vector<Point2d> square = {{0, 0}, {kSide, 0}, {kSide, kSide}, {0, kSide}};
+  const double square_pixels = double(pixel_count(square));
+  EXPECT_NEAR(square_pixels, kSide * kSide, 4 * kSide + 4);
+  for (int n = 0; n < 200; ++n) {
+    const Mat3 m = Mat3::affine(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-50, 50),
+                                rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-50, 50));
+    const double det = std::fabs(m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0));
+    std::vector<Point2d> image;
+    for (Point2d p : square)
+      image.push_back(m.apply(p));
+    const double perimeter =
+        2 * kSide * (std::hypot(m(0, 0), m(1, 0)) + std::hypot(m(0, 1), m(1, 1)));
+    EXPECT_NEAR(double(pixel_count(image)), det * square_pixels, perimeter + det * (4 * kSide) + 8);
+  }
 }
 
 // Chi-square over many draws: the selection table picks map k with its probability.
