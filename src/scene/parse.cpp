@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rastrum/color/cie.hpp"
+#include "rastrum/fractal/ifs.hpp"
 #include "rastrum/geometry/transform2d.hpp"
 #include "rastrum/scene/scene.hpp"
 #include "scene/suggest_p.hpp"
@@ -567,6 +568,40 @@ Result<Shape> parse_chromaticity_diagram(const json& v, std::string_view path) {
   return Shape{std::move(diagram)};
 }
 
+// The fractal module reads the shape's keys; its messages name places inside the shape
+// ("maps[2].matrix: ..."), which are joined to the shape's own path.
+Result<Shape> parse_ifs(const json& v, std::string_view path) {
+  json keys = v;
+  keys.erase("type");
+  auto spec = fractal::parse_ifs_spec(keys.dump());
+  auto place = [&](const std::string& message) {
+    const std::size_t colon = message.find(": ");
+    const bool names_a_key = colon != std::string::npos && colon > 0 &&
+                             message.substr(0, colon).find(' ') == std::string::npos;
+    return names_a_key ? make_error(std::string(path) + "." + message)
+                       : make_error(std::string(path) + ": " + message);
+  };
+  if (!spec) return place(spec.error().message);
+  if (Status s = fractal::check_contractive(spec->ifs); !s) return place(s.message());
+  IfsShape shape;
+  shape.ifs = std::move(spec->ifs);
+  shape.deterministic = spec->method == "deterministic";
+  if (spec->points) shape.points = *spec->points;
+  if (spec->iterations) shape.iterations = *spec->iterations;
+  if (spec->warmup) shape.warmup = *spec->warmup;
+  if (spec->seed) shape.seed = *spec->seed;
+  if (spec->weights) shape.weights = *spec->weights;
+  if (spec->color)
+    shape.color = {(*spec->color)[0], (*spec->color)[1], (*spec->color)[2], (*spec->color)[3]};
+  if (spec->region) {
+    shape.whole_canvas = false;
+    shape.region = *spec->region;
+  }
+  if (!shape.deterministic && !shape.ifs.condensation.empty())
+    return fail(path, "condensation sets need \"method\": \"deterministic\"");
+  return Shape{std::move(shape)};
+}
+
 constexpr Name<raster::LineClipper> kLineClippers[] = {
     {"cohen-sutherland", raster::LineClipper::cohen_sutherland},
     {"liang-barsky", raster::LineClipper::liang_barsky}};
@@ -758,11 +793,9 @@ Result<Shape> parse_group(const json& v, std::string_view path, int depth) {
   return Shape{std::move(group)};
 }
 
-// Shape types of the format that this version reads but cannot draw yet.
-const Keys kLaterShapeTypes = {"ifs"};
 const Keys kShapeTypes = {
     "line", "polyline", "polygon", "flood_fill", "boundary_fill", "dither", "chromaticity_diagram",
-    "clip", "group"};
+    "ifs",  "clip",     "group"};
 
 // `depth` counts the clips and groups around the shape; bounded, so this recursion is too.
 Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
@@ -779,16 +812,13 @@ Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
   if (name == "boundary_fill") return parse_boundary_fill(v, path);
   if (name == "dither") return parse_dither(v, path);
   if (name == "chromaticity_diagram") return parse_chromaticity_diagram(v, path);
+  if (name == "ifs") return parse_ifs(v, path);
   if (name == "clip" || name == "group") {
     if (depth >= kMaxNesting)
       return fail(
           path, "clips and groups nest more than " + std::to_string(kMaxNesting) + " levels deep");
     return name == "clip" ? parse_clip(v, path, depth) : parse_group(v, path, depth);
   }
-  for (std::string_view later : kLaterShapeTypes)
-    if (later == name)
-      return fail(type_path, "this version of rastrum does not render " + quote(name) +
-                                 " shapes yet (it renders " + list_names(kShapeTypes) + ")");
   std::string message = "unknown shape type " + quote(name);
   if (auto hint = detail::closest_match(name, {"line", "polyline", "polygon", "flood_fill",
                                                "boundary_fill", "dither", "clip", "group", "ifs"}))

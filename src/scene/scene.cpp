@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rastrum/color/cie.hpp"
+#include "rastrum/fractal/render.hpp"
 #include "rastrum/geometry/clip_polygon.hpp"
 #include "rastrum/geometry/transform2d.hpp"
 #include "rastrum/plot/chromaticity_diagram.hpp"
@@ -257,6 +258,44 @@ Status draw_chromaticity_diagram(Image& image, const ChromaticityDiagramShape& s
   return {};
 }
 
+// The attractor is fitted to the region in canvas pixels, drawn into a canvas-sized
+// picture and put over the canvas where the clip allows.
+Status draw_ifs(Image& image, const IfsShape& s, const Context& c) {
+  auto bounds = fractal::attractor_bounds(s.ifs);
+  if (!bounds) return bounds.error();
+  const std::array<double, 4> region =
+      s.whole_canvas ? fractal::default_region(image.width(), image.height()) : s.region;
+  auto fitted = fractal::fit(*bounds, image.width(), image.height(), region);
+  if (!fitted) return fitted.error();
+  fractal::ColorOptions colors;
+  colors.color = s.color;
+  Result<Image> picture = make_error("");
+  if (s.deterministic) {
+    fractal::DeterministicOptions options;
+    options.iterations = s.iterations;
+    auto set = fractal::deterministic_ifs(s.ifs, *fitted, options);
+    if (!set) return set.error();
+    picture = fractal::colorize(set->set, colors);
+  } else {
+    fractal::ChaosOptions options;
+    options.points = s.points;
+    options.warmup = s.warmup;
+    options.seed = s.seed;
+    options.weights = s.weights;
+    auto density = fractal::chaos_game(s.ifs, *fitted, options);
+    if (!density) return density.error();
+    picture = fractal::colorize(*density, colors);
+  }
+  if (!picture) return picture.error();
+  const PixelRect r = area_clip(image, c);
+  for (std::int64_t j = r.ymin; j <= r.ymax; ++j)
+    for (std::int64_t i = r.xmin; i <= r.xmax; ++i) {
+      const Rgba8 p = picture->at(int(i), int(j));
+      if (p.a != 0) put_pixel(image.at(int(i), int(j)), p);
+    }
+  return {};
+}
+
 struct Frame {
   std::span<const Shape> shapes;
   std::size_t next;
@@ -293,6 +332,8 @@ Status draw_tree(Image& image, const Shape& root, const std::string& prefix) {
             return draw_dither(image, s, context);
           } else if constexpr (std::is_same_v<T, ChromaticityDiagramShape>) {
             return draw_chromaticity_diagram(image, s, context);
+          } else if constexpr (std::is_same_v<T, IfsShape>) {
+            return draw_ifs(image, s, context);
           } else if constexpr (std::is_same_v<T, ClipShape>) {
             Context inner = context;
             inner.line_clipper = s.line_algorithm;
@@ -337,6 +378,21 @@ bool operator==(const ClipShape& a, const ClipShape& b) {
   return a.xmin == b.xmin && a.ymin == b.ymin && a.xmax == b.xmax && a.ymax == b.ymax &&
          a.line_algorithm == b.line_algorithm && a.polygon_algorithm == b.polygon_algorithm &&
          a.shapes == b.shapes;
+}
+
+bool operator==(const IfsShape& a, const IfsShape& b) {
+  auto same_maps = [](const fractal::Ifs& x, const fractal::Ifs& y) {
+    if (x.maps.size() != y.maps.size() || x.condensation != y.condensation) return false;
+    for (std::size_t k = 0; k < x.maps.size(); ++k)
+      if (!(x.maps[k].transform == y.maps[k].transform) ||
+          x.maps[k].probability != y.maps[k].probability)
+        return false;
+    return true;
+  };
+  return same_maps(a.ifs, b.ifs) && a.deterministic == b.deterministic && a.points == b.points &&
+         a.iterations == b.iterations && a.warmup == b.warmup && a.seed == b.seed &&
+         a.weights == b.weights && a.color == b.color && a.whole_canvas == b.whole_canvas &&
+         a.region == b.region;
 }
 
 bool operator==(const GroupShape& a, const GroupShape& b) {

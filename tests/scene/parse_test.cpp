@@ -303,12 +303,8 @@ TEST(SceneParse, ShapeTypes) {
   EXPECT_EQ(error_of(with_shapes(R"({"type": "circle"})")),
             R"(scene.json: shapes[0].type: unknown shape type "circle" (expected "line", )"
             R"("polyline", "polygon", "flood_fill", "boundary_fill", "dither", )"
-            R"("chromaticity_diagram", "clip", or "group"))");
-  EXPECT_EQ(error_of(with_shapes(R"({"type": "ifs", "preset": "fern"})")),
-            "scene.json: shapes[0].type: this version of rastrum does not render \"ifs\" shapes "
-            "yet (it renders \"line\", \"polyline\", \"polygon\", \"flood_fill\", "
-            "\"boundary_fill\", \"dither\", \"chromaticity_diagram\", \"clip\", or "
-            "\"group\")");
+            R"("chromaticity_diagram", "ifs", "clip", or "group"))");
+  EXPECT_EQ(error_of(with_shapes(R"({"type": "ifs", "preset": "fern"})")), "ok");
   EXPECT_EQ(
       error_of(with_shapes(R"({"type": "flood-fill"})")),
       R"(scene.json: shapes[0].type: unknown shape type "flood-fill" (did you mean "flood_fill"?))");

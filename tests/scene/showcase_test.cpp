@@ -85,6 +85,8 @@ TEST(SceneShowcase, UsesEveryShapeAlgorithmAndRule) {
             used[s.connectivity == raster::Connectivity::four ? "flood 4" : "flood 8"]++;
           } else if constexpr (std::is_same_v<T, BoundaryFillShape>) {
             used[s.connectivity == raster::Connectivity::four ? "boundary 4" : "boundary 8"]++;
+          } else if constexpr (std::is_same_v<T, IfsShape>) {
+            used[s.deterministic ? "ifs deterministic" : "ifs chaos"]++;
           } else if constexpr (std::is_same_v<T, ChromaticityDiagramShape>) {
             used["chromaticity diagram"]++;
           } else if constexpr (std::is_same_v<T, DitherShape>) {

@@ -26,6 +26,7 @@
 // - Numbers beyond the range of a double (1e999) are errors, reported at their place.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -37,6 +38,7 @@
 #include "rastrum/core/image.hpp"
 #include "rastrum/core/result.hpp"
 #include "rastrum/core/vec.hpp"
+#include "rastrum/fractal/ifs.hpp"
 #include "rastrum/halftone/method.hpp"
 #include "rastrum/raster/fill.hpp"
 #include "rastrum/raster/line.hpp"
@@ -128,13 +130,32 @@ struct ChromaticityDiagramShape {
                          const ChromaticityDiagramShape&) = default;
 };
 
+// "type": "ifs": an iterated function system's attractor (docs/fractals.md), a preset or
+// maps, drawn by the chaos game (default) or deterministic iteration in `color`, its
+// bounding box fitted into `region` (canvas pixels; default the canvas with a margin).
+// Like a clip window, the region is not moved by groups; clips narrow what is drawn. The
+// same scene and seed give the same pixels for any thread count.
+struct IfsShape {
+  fractal::Ifs ifs;
+  bool deterministic = false;
+  std::uint64_t points = 1'000'000;
+  int iterations = 64;
+  int warmup = 100;
+  std::uint64_t seed = 1;
+  fractal::MapWeights weights = fractal::MapWeights::area;
+  Rgba8 color = kDefaultColor;
+  bool whole_canvas = true;
+  std::array<double, 4> region{};
+  friend bool operator==(const IfsShape& a, const IfsShape& b);
+};
+
 enum class PolygonClipAlgorithm { sutherland_hodgman, weiler_atherton };
 
 struct ClipShape;
 struct GroupShape;
 using Shape =
     std::variant<LineShape, PolylineShape, PolygonShape, FloodFillShape, BoundaryFillShape,
-                 DitherShape, ChromaticityDiagramShape, ClipShape, GroupShape>;
+                 DitherShape, ChromaticityDiagramShape, IfsShape, ClipShape, GroupShape>;
 
 // Nesting limit of "clip" and "group".
 inline constexpr int kMaxNesting = 32;
