@@ -10,7 +10,10 @@ namespace rastrum::fractal {
 namespace {
 
 using i64 = std::int64_t;
-constexpr i64 kFar = std::numeric_limits<i64>::max();
+using i32 = std::int32_t;
+// Squared distances are below 2 * 16384^2 = 2^29, so 32 bits hold them (half the memory
+// traffic of 64); arithmetic on them is in 64 bits.
+constexpr i32 kFar = std::numeric_limits<i32>::max();
 
 i64 floor_div(i64 n, i64 d) {  // d > 0
   const i64 q = n / d;
@@ -24,25 +27,28 @@ i64 ceil_div(i64 n, i64 d) {
 // at the integers 0..n-1 into `out`. A parabola further right is at least as low from the
 // ceiling of the two parabolas' crossing on, so with integer crossings each site keeps
 // the integers where it is lowest, exactly. Scratch arrays are the caller's.
-void lower_envelope(std::span<const i64> f, std::span<i64> out, std::vector<i64>& sites,
+void lower_envelope(std::span<const i32> f, std::span<i32> out, std::vector<i64>& sites,
                     std::vector<i64>& starts) {
   const i64 n = i64(f.size());
   sites.clear();
   starts.clear();
   for (i64 q = 0; q < n; ++q) {
-    if (f[std::size_t(q)] == kFar) continue;
-    i64 start = 0;
+    const i64 fq = f[std::size_t(q)];
+    if (fq == kFar) continue;
+    // q is at least as low as site v from ceil(numerator / (2 (q - v))) on; v keeps no
+    // integer of its own when that is at or before v's start s, i.e. when
+    // numerator <= s * 2 (q - v) (one multiplication; the division only for the site kept).
+    i64 numerator = 0, denominator = 1;
     while (!sites.empty()) {
       const i64 v = sites.back();
-      const i64 numerator = (f[std::size_t(q)] + q * q) - (f[std::size_t(v)] + v * v);
-      start = std::max<i64>(0, ceil_div(numerator, 2 * (q - v)));
-      if (start > starts.back()) break;
+      numerator = (fq + q * q) - (i64(f[std::size_t(v)]) + v * v);
+      denominator = 2 * (q - v);
+      if (numerator > starts.back() * denominator) break;
       sites.pop_back();
       starts.pop_back();
-      start = 0;
     }
+    starts.push_back(sites.empty() ? 0 : std::max<i64>(0, ceil_div(numerator, denominator)));
     sites.push_back(q);
-    starts.push_back(start);
   }
   std::size_t k = 0;
   for (i64 x = 0; x < n; ++x) {
@@ -53,7 +59,7 @@ void lower_envelope(std::span<const i64> f, std::span<i64> out, std::vector<i64>
     while (k + 1 < sites.size() && starts[k + 1] <= x)
       ++k;
     const i64 dx = x - sites[k];
-    out[std::size_t(x)] = dx * dx + f[std::size_t(sites[k])];
+    out[std::size_t(x)] = i32(dx * dx + f[std::size_t(sites[k])]);
   }
 }
 
@@ -191,23 +197,36 @@ Result<DistanceField> squared_distance_transform(const GrayImage& features) {
   field.width = w;
   field.height = h;
   field.squared.assign(std::size_t(w) * std::size_t(h), kFar);
-  std::vector<i64> sites, starts;
-  // Columns: the envelope of the column's features, then rows: the envelope of the
-  // column results (each a parabola of its row offset).
-  std::vector<i64> line(std::size_t(std::max(w, h))), out(line.size());
-  for (int i = 0; i < w; ++i) {
-    for (int j = 0; j < h; ++j)
-      line[std::size_t(j)] = features.at(i, j) != 0 ? 0 : kFar;
-    lower_envelope(std::span(line).first(std::size_t(h)), std::span(out).first(std::size_t(h)),
-                   sites, starts);
-    for (int j = 0; j < h; ++j)
-      field.squared[std::size_t(j) * std::size_t(w) + std::size_t(i)] = out[std::size_t(j)];
-  }
+  // Columns: the features are 0 or infinite, so the envelope along a column is the squared
+  // distance to the nearest feature above or below, found by one sweep up and one down
+  // over whole rows (memory order). Rows then take the envelope of those parabolas.
+  const i32 none = w + h;  // beyond any distance within the image
+  std::vector<i32> up(std::size_t(w), none);
   for (int j = 0; j < h; ++j) {
-    const std::span<i64> row(field.squared.data() + std::size_t(j) * std::size_t(w),
+    const auto features_row = features.row(j);
+    i32* out = field.squared.data() + std::size_t(j) * std::size_t(w);
+    for (std::size_t i = 0; i < std::size_t(w); ++i) {
+      up[i] = features_row[i] != 0 ? 0 : std::min<i32>(none, up[i] + 1);
+      out[i] = up[i];
+    }
+  }
+  std::vector<i32> down(std::size_t(w), none);
+  for (int j = h - 1; j >= 0; --j) {
+    const auto features_row = features.row(j);
+    i32* out = field.squared.data() + std::size_t(j) * std::size_t(w);
+    for (std::size_t i = 0; i < std::size_t(w); ++i) {
+      down[i] = features_row[i] != 0 ? 0 : std::min<i32>(none, down[i] + 1);
+      const i32 d = std::min(out[i], down[i]);
+      out[i] = d == none ? kFar : d * d;
+    }
+  }
+  std::vector<i64> sites, starts;
+  std::vector<i32> line(static_cast<std::size_t>(w));
+  for (int j = 0; j < h; ++j) {
+    const std::span<i32> row(field.squared.data() + std::size_t(j) * std::size_t(w),
                              std::size_t(w));
     std::copy(row.begin(), row.end(), line.begin());
-    lower_envelope(std::span(line).first(std::size_t(w)), row, sites, starts);
+    lower_envelope(line, row, sites, starts);
   }
   return field;
 }
@@ -223,7 +242,7 @@ Result<std::int64_t> squared_directed_hausdorff(const GrayImage& from, const Gra
   i64 worst = 0;
   const auto pixels = from.pixels();
   for (std::size_t k = 0; k < pixels.size(); ++k)
-    if (pixels[k] != 0) worst = std::max(worst, field->squared[k]);
+    if (pixels[k] != 0) worst = std::max(worst, i64(field->squared[k]));
   return worst;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "rastrum/fractal/hausdorff.hpp"
@@ -77,6 +78,13 @@ TEST(DistanceTransform, FewFeaturesInALargeRaster) {
   corner.at(0, 0) = 1;
   EXPECT_EQ(squared_distance_transform(corner)->at(999, 699), i64(999) * 999 + i64(699) * 699);
   EXPECT_FALSE(squared_distance_transform(*GrayImage::create(5, 5)).ok());
+  // The longest rows and columns the images allow, a feature at one end.
+  for (const auto& [w, h] : {std::pair{kMaxImageSide, 1}, std::pair{1, kMaxImageSide}}) {
+    GrayImage line = *GrayImage::create(w, h);
+    line.at(0, 0) = 1;
+    const i64 far = kMaxImageSide - 1;
+    EXPECT_EQ(squared_distance_transform(line)->at(w - 1, h - 1), far * far);
+  }
 }
 
 TEST(RasterHausdorff, MatchesBruteForceAndTheMetricLaws) {

@@ -24,7 +24,8 @@ namespace rastrum::fractal {
 // Squared Euclidean distance from every pixel to the nearest nonzero pixel.
 struct DistanceField {
   int width = 0, height = 0;
-  std::vector<std::int64_t> squared;  // row j at index j * width, as GrayImage
+  // Row j at index j * width, as GrayImage; below 2^29, as sides are at most 16384.
+  std::vector<std::int32_t> squared;
   std::int64_t at(int i, int j) const {
     return squared[std::size_t(j) * std::size_t(width) + std::size_t(i)];
   }
