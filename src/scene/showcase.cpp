@@ -5,6 +5,9 @@
 
 #include "rastrum/color/models.hpp"
 #include "rastrum/color/perception.hpp"
+#include "rastrum/fractal/dimension.hpp"
+#include "rastrum/fractal/ifs.hpp"
+#include "rastrum/fractal/render.hpp"
 
 #include <algorithm>
 #include <array>
@@ -725,6 +728,66 @@ void panel_chromaticity(std::vector<Shape>& shapes, const PixelRect& area) {
   shapes.emplace_back(std::move(diagram));
 }
 
+// --- (k) fractals: six attractors, each over a gauge of its dimension ---------------------
+
+// The similarity dimension where every map is a similarity, else a box-counting estimate
+// on the deterministic attractor at 512 x 512; nullopt if neither is available.
+std::optional<double> attractor_dimension(const fractal::Ifs& ifs, bool& estimated) {
+  std::vector<Mat3> maps;
+  for (const fractal::IfsMap& m : ifs.maps)
+    maps.push_back(m.transform);
+  estimated = false;
+  if (auto d = fractal::similarity_dimension(maps)) return *d;
+  estimated = true;
+  auto bounds = fractal::attractor_bounds(ifs);
+  if (!bounds) return std::nullopt;
+  auto region = fractal::fit(*bounds, 512, 512, fractal::default_region(512, 512));
+  if (!region) return std::nullopt;
+  auto set = fractal::deterministic_ifs(ifs, *region, {});
+  if (!set) return std::nullopt;
+  auto count = fractal::box_count(set->set);
+  if (!count) return std::nullopt;
+  return count->dimension;
+}
+
+void panel_fractals(std::vector<Shape>& shapes, const PixelRect& area) {
+  add_card(shapes, area);
+  const char* presets[] = {"sierpinski", "koch", "dragon", "levy", "tree", "fern"};
+  constexpr int kTiles = 6, kInset = 16, kGapX = 12, kGauge = 34;
+  const int w = int(area.xmax - area.xmin + 1), h = int(area.ymax - area.ymin + 1);
+  const int tile_w = (w - 2 * kInset - (kTiles - 1) * kGapX) / kTiles;
+  const int tile_h = h - 2 * kInset - kGauge;
+  for (int t = 0; t < kTiles; ++t) {
+    auto ifs = fractal::ifs_preset(presets[t]);
+    if (!ifs) continue;
+    const double x0 = double(area.xmin) + kInset + t * (tile_w + kGapX);
+    const double y0 = double(area.ymin) + kInset + kGauge;
+    IfsShape shape;
+    shape.ifs = *ifs;
+    shape.deterministic = t == 0;  // the gasket by the set map, the others by the chaos game
+    shape.points = 400'000;
+    shape.color = hsv(t / 6.0 + 0.05, 0.55, 1.0);
+    shape.whole_canvas = false;
+    shape.region = {x0, y0, x0 + tile_w - 1, y0 + tile_h - 1};
+    bool estimated = false;
+    const std::optional<double> dimension = attractor_dimension(*ifs, estimated);
+    shapes.emplace_back(std::move(shape));
+    // The gauge: a track from dimension 1 (left) to 2 (right) with ticks at 1, 1.5 and 2,
+    // filled up to the attractor's dimension: cyan where it is exact (a similarity
+    // dimension), amber where it is a box-counting estimate.
+    const double gx0 = x0 + 6, gx1 = x0 + tile_w - 6, gy = double(area.ymin) + kInset + 8;
+    add_rect(shapes, gx0, gy, gx1, gy + 10, kCellOff);
+    if (dimension) {
+      const double t01 = std::clamp(*dimension - 1.0, 0.0, 1.0);
+      add_rect(shapes, gx0, gy, gx0 + t01 * (gx1 - gx0), gy + 10, estimated ? kMidpoint : kDda);
+    }
+    for (double tick : {0.0, 0.5, 1.0}) {
+      const auto tx = std::int64_t(std::lround(gx0 + tick * (gx1 - gx0 - 1)));
+      add_line(shapes, {tx, std::int64_t(gy) - 4}, {tx, std::int64_t(gy) + 13}, kOutline);
+    }
+  }
+}
+
 constexpr int kMargin = 24;
 constexpr int kGap = 20;
 constexpr int kTopHeight = 360;
@@ -740,7 +803,11 @@ constexpr int kDitherHeight = 220;
 constexpr int kRow4Top = kRow3Bottom - kGap - 1;
 constexpr int kRow4Bottom = kRow4Top - kDitherHeight + 1;
 constexpr int kRow5Top = kRow4Bottom - kGap - 1;
-constexpr int kRow5Bottom = kMargin;
+constexpr int kRow5Bottom = kRow5Top - 360 + 1;
+constexpr int kFractalHeight = 300;
+constexpr int kRow6Top = kRow5Bottom - kGap - 1;
+constexpr int kRow6Bottom = kMargin;
+static_assert(kRow6Top - kRow6Bottom + 1 == kFractalHeight);
 constexpr int kCol1 = kMargin, kCol2 = kMargin + 320 + kGap, kCol3 = kCol2 + 300 + kGap;
 
 const ShowcasePanel kPanels[] = {
@@ -772,6 +839,10 @@ const ShowcasePanel kPanels[] = {
     {"colour: the CIE 1931 chromaticity diagram with the Rec. 2020, Adobe RGB and sRGB gamuts",
      {kCol1, kRow5Bottom, kCol1 + 319, kRow5Top},
      panel_chromaticity},
+    {"fractals: Sierpinski (deterministic), Koch, Heighway dragon, Levy C curve, tree and fern "
+     "(chaos game), each over its dimension from 1 to 2 (cyan exact, amber box-counted)",
+     {kMargin, kRow6Bottom, kShowcaseWidth - kMargin - 1, kRow6Top},
+     panel_fractals},
     {"colour models: HSV, the RGB cube, CMYK plates, equal-ratio and equal-step intensities, "
      "mixing in linear light and in code values",
      {kCol2, kRow5Bottom, kShowcaseWidth - kMargin - 1, kRow5Top},

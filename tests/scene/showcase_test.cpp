@@ -130,7 +130,10 @@ TEST(SceneShowcase, UsesEveryShapeAlgorithmAndRule) {
                            "dither random",
                            "dither blue-noise",
                            "dither floyd-steinberg",
-                           "dither jarvis-judice-ninke"})
+                           "dither jarvis-judice-ninke",
+                           "chromaticity diagram",
+                           "ifs chaos",
+                           "ifs deterministic"})
     EXPECT_GT(used[what], 0) << what;
 }
 
