@@ -223,15 +223,20 @@ Result<BoxCountResult> box_count(const GrayImage& set, const BoxCountOptions& op
                       std::to_string(options.min_box_floor) + " and extent / " +
                       std::to_string(options.max_box_divisor) + " for a fit over " +
                       std::to_string(options.min_fit_sizes) + " sizes");
+  // The largest R^2 of any window, then the longest window within r_squared_tie of it
+  // (the higher R^2 between windows of one length).
+  double top_r_squared = -1;
+  for (std::size_t a = first; a < last; ++a)
+    for (std::size_t b = a + window_min; b <= last; ++b)
+      top_r_squared = std::max(top_r_squared, fit_line(result.points, a, b).r_squared);
   LineFit best_fit;
   std::size_t best_first = 0, best_last = 0;
   for (std::size_t a = first; a < last; ++a) {
     for (std::size_t b = a + window_min; b <= last; ++b) {
       const LineFit fit = fit_line(result.points, a, b);
-      const bool better = best_last == 0 ||
-                          fit.r_squared > best_fit.r_squared + options.r_squared_tie ||
-                          (fit.r_squared > best_fit.r_squared - options.r_squared_tie &&
-                           b - a > best_last - best_first);
+      if (fit.r_squared < top_r_squared - options.r_squared_tie) continue;
+      const bool better = best_last == 0 || b - a > best_last - best_first ||
+                          (b - a == best_last - best_first && fit.r_squared > best_fit.r_squared);
       if (better) {
         best_fit = fit;
         best_first = a;

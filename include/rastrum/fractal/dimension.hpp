@@ -14,9 +14,9 @@
 // smallest over a few grid offsets (a grid that happens to split the set badly counts
 // too many boxes). The slope is a least-squares fit over a window of consecutive sizes
 // chosen by one rule (BoxCountOptions): the sizes between min_box_floor and a quarter of
-// the set's extent are the candidates, and of every window of at least min_fit_sizes
-// consecutive candidates the one with the largest R^2 is taken, a longer one winning
-// when R^2 is equal to within r_squared_tie.
+// the set's extent are the candidates; of the windows of at least min_fit_sizes
+// consecutive candidates whose R^2 is within r_squared_tie of the largest R^2 of any, the
+// longest is taken (the higher R^2 between two of one length).
 #pragma once
 
 #include <span>
@@ -58,7 +58,7 @@ struct BoxCountOptions {
   int max_box_divisor = 4;
   // Fewest consecutive sizes in the fitted window.
   int min_fit_sizes = 6;
-  // Windows whose R^2 differ by less than this count as equal; the longer one wins.
+  // How far below the best R^2 a longer window may fall and still be taken.
   double r_squared_tie = 1e-4;
 };
 
