@@ -104,7 +104,9 @@ int run_ifs(const IfsArgs& args) {
   auto spec = load(args.source);
   if (!spec) return fail(kExitInvalid, spec.error().message);
 
-  const std::string method = args.method.value_or(spec->method.value_or("chaos"));
+  // Condensation sets are drawn by the deterministic method only, so it is their default.
+  const std::string method = args.method.value_or(
+      spec->method.value_or(spec->ifs.condensation.empty() ? "chaos" : "deterministic"));
   auto bounds = fractal::attractor_bounds(spec->ifs);
   if (!bounds) return fail(kExitInvalid, bounds.error().message);
   auto region = fractal::fit(*bounds, width, height,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <new>
+#include <system_error>
 #include <thread>
 
 #include "fractal/affine_p.hpp"
@@ -139,24 +141,33 @@ Result<DensityImage> chaos_game(const Ifs& ifs, const RenderRegion& region,
   threads = std::min<std::uint64_t>(
       threads, std::max<std::uint64_t>(1, kMaxBufferBytes / (fine_pixels * 4)));
 
-  std::vector<std::vector<std::uint32_t>> buffers(threads);
+  // Buffers are allocated here, before any thread starts, so that running out of memory is
+  // an error rather than a failure inside a thread.
+  std::vector<std::vector<std::uint32_t>> buffers;
+  try {
+    for (std::size_t t = 0; t < threads; ++t)
+      buffers.emplace_back(fine_pixels, 0u);
+  } catch (const std::bad_alloc&) {
+    if (buffers.empty()) return make_error("not enough memory for the density image");
+  }
   std::atomic<std::uint64_t> next_chunk{0};
   auto worker = [&](std::size_t t) {
-    buffers[t].assign(fine_pixels, 0);
     for (std::uint64_t c; (c = next_chunk.fetch_add(1)) < chunks;)
       run_chunk(plan, c, buffers[t].data());
   };
-  if (threads == 1) {
-    worker(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < threads; ++t)
+  // The chunk split does not depend on how many threads start: if the system refuses one,
+  // the others (and this thread) take its chunks.
+  std::vector<std::thread> pool;
+  try {
+    for (std::size_t t = 1; t < buffers.size(); ++t)
       pool.emplace_back(worker, t);
-    for (std::thread& th : pool)
-      th.join();
+  } catch (const std::system_error&) {
   }
+  worker(0);
+  for (std::thread& th : pool)
+    th.join();
   std::vector<std::uint32_t>& sum = buffers[0];
-  for (std::size_t t = 1; t < threads; ++t)
+  for (std::size_t t = 1; t < buffers.size(); ++t)
     for (std::size_t p = 0; p < fine_pixels; ++p)
       sum[p] += buffers[t][p];
 

@@ -53,6 +53,20 @@ TEST_F(CliTest, FileWithMapsAndDeterministicMethod) {
   EXPECT_EQ(red, painted(*image));
 }
 
+TEST_F(CliTest, CondensationFilesDefaultToTheDeterministicMethod) {
+  write_text(path("grow.json"),
+             R"({"maps": [{"matrix": [0.5,0,0,0,0.5,0]}],
+                 "condensation": [{"type": "polygon", "points": [[0.5,0.5],[1,0.5],[1,1],[0.5,1]]}]})");
+  const auto r = run_program("ifs grow.json --size 64x64 -o grow.png");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto image = rastrum::io::read_png(path("grow.png").string());
+  ASSERT_TRUE(image.ok());
+  EXPECT_GT(painted(*image), 900);
+  const auto chaos = run_program("ifs grow.json --method chaos --size 64x64 -o chaos.png");
+  EXPECT_EQ(chaos.status, 2);
+  EXPECT_EQ(chaos.err, "rastrum ifs: condensation sets need the deterministic method\n");
+}
+
 TEST_F(CliTest, LogDensityAndSupersampleAndStdout) {
   const auto r = run_program("ifs sierpinski --size 64x64 --log-density --supersample 2 -o -");
   ASSERT_EQ(r.status, 0) << r.err;
