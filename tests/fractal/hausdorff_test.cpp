@@ -186,6 +186,34 @@ TEST(PointHausdorff, MetricLaws) {
   }
 }
 
+TEST(PointHausdorff, TheHutchinsonOperatorContracts) {
+  // The notes' contractive system: the union of the images under maps of factor <= c
+  // brings any two sets closer, h(W(A), W(B)) <= c h(A, B).
+  Rng rng{2026};
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Mat3> maps;
+    double c = 0;
+    for (std::size_t k = 0, n = 1 + rng.below(4); k < n; ++k) {
+      const double r = rng.uniform(0.1, 0.9), theta = rng.uniform(-3, 3);
+      maps.push_back(Mat3::affine(r * std::cos(theta), -r * std::sin(theta), rng.uniform(-5, 5),
+                                  r * std::sin(theta), r * std::cos(theta), rng.uniform(-5, 5)));
+      c = std::max(c, r);
+    }
+    auto image = [&](const std::vector<Point2d>& set) {
+      std::vector<Point2d> out;
+      for (const Mat3& m : maps)
+        for (const Point2d p : set)
+          out.push_back(m.apply(p));
+      return out;
+    };
+    const auto a = random_points(rng, 1 + rng.below(80), int(rng.below(4)));
+    const auto b = random_points(rng, 1 + rng.below(80), int(rng.below(4)));
+    const double before = *hausdorff_distance(a, b);
+    ASSERT_LE(*hausdorff_distance(image(a), image(b)), c * before * (1 + 1e-12) + 1e-12)
+        << "trial " << trial;
+  }
+}
+
 TEST(PointHausdorff, ClosedFormsAndErrors) {
   const std::vector<Point2d> origin{{0, 0}}, three_four{{3, 4}}, pair{{0, 0}, {10, 0}};
   EXPECT_EQ(*hausdorff_distance(origin, three_four), 5.0);
