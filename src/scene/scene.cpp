@@ -240,6 +240,11 @@ Status draw_dither(Image& image, const DitherShape& s, const Context& c) {
 // rather than squeezing it.
 Status draw_chromaticity_diagram(Image& image, const ChromaticityDiagramShape& s,
                                  const Context& c) {
+  // The picture is made whole before it is cropped, so its size is bounded by the canvas's
+  // rather than left to the region (a huge region on a small canvas would cost gigabytes).
+  if (s.xmax - s.xmin > 2 * std::int64_t(image.width()) ||
+      s.ymax - s.ymin > 2 * std::int64_t(image.height()))
+    return make_error("the diagram's region is more than twice the canvas's size");
   plot::DiagramOptions options;
   options.width = int(s.xmax - s.xmin);
   options.height = int(s.ymax - s.ymin);

@@ -7,8 +7,37 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <variant>
+#include <vector>
 
 #include "rastrum/scene/scene.hpp"
+
+namespace {
+
+// Attractors with many points are slow by request, not by fault: rendering them would only
+// slow the fuzzer down. Shapes are walked with an explicit stack, as the renderer does.
+bool quick_to_render(const rastrum::scene::Scene& scene) {
+  using namespace rastrum::scene;
+  std::vector<const Shape*> pending;
+  for (const Shape& s : scene.shapes)
+    pending.push_back(&s);
+  while (!pending.empty()) {
+    const Shape* shape = pending.back();
+    pending.pop_back();
+    if (const auto* ifs = std::get_if<IfsShape>(shape)) {
+      if (ifs->points > 100'000 || ifs->iterations > 32 || ifs->warmup > 10'000) return false;
+    } else if (const auto* clip = std::get_if<ClipShape>(shape)) {
+      for (const Shape& s : clip->shapes)
+        pending.push_back(&s);
+    } else if (const auto* group = std::get_if<GroupShape>(shape)) {
+      for (const Shape& s : group->shapes)
+        pending.push_back(&s);
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -21,7 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const auto& canvas = scene->canvas;
-  if (canvas.width <= 256 && canvas.height <= 256) {
+  if (canvas.width <= 256 && canvas.height <= 256 && quick_to_render(*scene)) {
     auto image = rastrum::scene::render_scene(*scene);
     if (!image) {
       const std::string& message = image.error().message;

@@ -177,8 +177,12 @@ TEST(ChromaticityDiagramShape, ErrorsNameTheKey) {
       error_of(scene(R"({"type":"chromaticity_diagram","region":[0,0,80,80],"gamut":["srgb"]})"))
           .find("did you mean \"gamuts\""),
       std::string::npos);
+  // A region far larger than the canvas would cost far more memory than the canvas.
+  EXPECT_NE(error_of(scene(R"({"type":"chromaticity_diagram","region":[0,0,16000,16000]})"))
+                .find("more than twice the canvas"),
+            std::string::npos);
   // Drawn off the canvas: nothing to do, no error.
-  EXPECT_EQ(error_of(scene(R"({"type":"chromaticity_diagram","region":[100,100,200,200]})")), "");
+  EXPECT_EQ(error_of(scene(R"({"type":"chromaticity_diagram","region":[100,100,116,116]})")), "");
 }
 
 }  // namespace
