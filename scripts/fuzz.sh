@@ -16,6 +16,7 @@ targets=(
   "wkt tests/fuzz/corpus-wkt tests/fuzz/wkt.dict 4096"
   "clip tests/fuzz/corpus-clip - 2048"
   "png tests/fuzz/corpus-png tests/fuzz/png.dict 4096"
+  "ifs tests/fuzz/corpus-ifs tests/fuzz/scene.dict 2048"
 )
 
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DRASTRUM_FUZZ=ON \

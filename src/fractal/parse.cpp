@@ -151,6 +151,11 @@ Result<IfsSpec> parse_ifs_spec(std::string_view text) {
     doc = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     return make_error("invalid JSON at byte " + std::to_string(e.byte));
+  } catch (const json::out_of_range&) {
+    // Number literals beyond the range of a double (1e999) are reported here.
+    return make_error("invalid JSON: a number is too large (beyond the range of a double)");
+  } catch (const json::exception& e) {
+    return make_error(std::string("invalid JSON: ") + e.what());
   }
   if (!doc.is_object()) return make_error("expected a JSON object with \"preset\" or \"maps\"");
   if (Status s = only_keys(doc, "",

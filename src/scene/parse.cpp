@@ -573,7 +573,13 @@ Result<Shape> parse_chromaticity_diagram(const json& v, std::string_view path) {
 Result<Shape> parse_ifs(const json& v, std::string_view path) {
   json keys = v;
   keys.erase("type");
-  auto spec = fractal::parse_ifs_spec(keys.dump());
+  std::string text;
+  try {
+    text = keys.dump();
+  } catch (const json::exception& e) {
+    return fail(path, std::string("cannot read the shape: ") + e.what());
+  }
+  auto spec = fractal::parse_ifs_spec(text);
   auto place = [&](const std::string& message) {
     const std::size_t colon = message.find(": ");
     const bool names_a_key = colon != std::string::npos && colon > 0 &&

@@ -297,6 +297,9 @@ TEST(Json, ErrorsNameThePlace) {
   EXPECT_EQ(message(R"({"maps": [{"matrix": [0.5,0,0,0,0.5,0]}, {"matrix": [0.5,0,0,0,0.5,0]},
       {"matrix": [1,2,3,4,5]}]})"),
             "maps[2].matrix: expected 6 numbers, got [1,2,3,4,5]");
+  // A number beyond the range of a double is an error, not an exception.
+  EXPECT_NE(message(R"({"maps": [{"matrix": [0.5,0,0,1e9995,0.5,0]}]})").find("too large"),
+            std::string::npos);
   EXPECT_EQ(message(R"({"maps": [{"matrix": [0.5,0,0,0,"x",0]}]})"),
             "maps[0].matrix[4]: expected a number, got \"x\"");
   EXPECT_EQ(message(R"({"maps": [{"matrix": [2,0,0,0,0.5,0]}]})"),

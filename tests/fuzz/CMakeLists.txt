@@ -26,3 +26,9 @@ add_executable(rastrum_fuzz_png fuzz_png.cpp)
 target_link_libraries(rastrum_fuzz_png PRIVATE rastrum::io PkgConfig::ZLIB)
 target_link_options(rastrum_fuzz_png PRIVATE -fsanitize=fuzzer)
 rastrum_warnings(rastrum_fuzz_png)
+
+#   ./build-fuzz/bin/rastrum_fuzz_ifs -max_total_time=60 CORPUS_COPY tests/fuzz/corpus-ifs
+add_executable(rastrum_fuzz_ifs fuzz_ifs.cpp)
+target_link_libraries(rastrum_fuzz_ifs PRIVATE rastrum::fractal)
+target_link_options(rastrum_fuzz_ifs PRIVATE -fsanitize=fuzzer)
+rastrum_warnings(rastrum_fuzz_ifs)
