@@ -45,6 +45,7 @@ add_subdirectory(src/io)
 add_subdirectory(src/raster)
 add_subdirectory(src/geometry)
 add_subdirectory(src/fractal)
+add_subdirectory(src/render3d)
 add_subdirectory(src/color)
 add_subdirectory(src/halftone)
 add_subdirectory(src/plot)
@@ -54,7 +55,7 @@ add_library(rastrum INTERFACE)
 add_library(rastrum::rastrum ALIAS rastrum)
 target_link_libraries(rastrum INTERFACE rastrum_core rastrum_io rastrum_raster rastrum_geometry
                                         rastrum_color rastrum_halftone rastrum_plot
-                                        rastrum_fractal rastrum_scene)
+                                        rastrum_fractal rastrum_render3d rastrum_scene)
 set_target_properties(rastrum PROPERTIES EXPORT_NAME rastrum)
 
 add_subdirectory(apps/rastrum)
