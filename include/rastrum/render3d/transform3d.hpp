@@ -4,8 +4,9 @@
 //
 // Conventions: double precision, column vectors, p' = M p. `Mat4::m[r][c]` is row r,
 // column c of the mathematical matrix. OpenGL stores the same matrix column-major
-// (element c * 4 + r); `to_column_major` and `from_column_major` convert. Post-multiplying
-// (M * T, as glMultMatrix does) applies T first.
+// (element c * 4 + r); `to_column_major` and `from_column_major` convert. Vec3d, Point3d
+// and Mat4 (with *, identity, transposed, apply) are the core types of core/vec.hpp.
+// Post-multiplying (M * T, as glMultMatrix does) applies T first.
 #pragma once
 
 #include <array>
@@ -72,8 +73,8 @@ Mat4 orthographic_projection(Point3d point, Vec3d normal);
 // point where line e q meets the plane, e + (d / ((q - e) . n)) (q - e) with
 // d = (o - e) . n. Homogeneous form: upper 3x3 d I + e n^T, last column
 // (-(o . n) e, -e . n), bottom row (n^T, -e . n), so w = (q - e) . n; divide by w
-// (`project`). Undefined for points whose
-// line to e is parallel to the plane (w = 0). Error when e lies on the plane or n is zero.
+// (`project`). Points whose line to e is parallel to the plane get w = 0 (no image).
+// Errors: e on the plane, n zero.
 Result<Mat4> perspective_projection(Point3d eye, Point3d point, Vec3d normal);
 
 // glTranslate(x, y, z).
