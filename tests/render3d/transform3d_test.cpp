@@ -1,9 +1,11 @@
 #include "rastrum/render3d/transform3d.hpp"
 
+#include <gmpxx.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "rastrum/render3d/matrix_stack.hpp"
 #include "support/splitmix.hpp"
@@ -130,6 +132,64 @@ TEST(Mat4Ops, InverseOfExactIntegerMatrix) {
   auto inv = inverse(m);
   ASSERT_TRUE(inv);
   EXPECT_EQ(*inv, expected);
+}
+
+// Exact inverse by Gauss-Jordan elimination over the rationals; nullopt when singular.
+std::optional<std::array<std::array<mpq_class, 4>, 4>> exact_inverse(const Mat4& m) {
+  std::array<std::array<mpq_class, 8>, 4> aug;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 8; ++j)
+      aug[i][j] = j < 4 ? mpq_class(m.m[i][j]) : mpq_class(i == j - 4);
+  for (int col = 0; col < 4; ++col) {
+    int pivot = col;
+    while (pivot < 4 && aug[pivot][col] == 0)
+      ++pivot;
+    if (pivot == 4) return std::nullopt;
+    std::swap(aug[col], aug[pivot]);
+    mpq_class scale = aug[col][col];
+    for (auto& x : aug[col])
+      x /= scale;
+    for (int i = 0; i < 4; ++i) {
+      if (i == col || aug[i][col] == 0) continue;
+      mpq_class factor = aug[i][col];
+      for (int j = 0; j < 8; ++j)
+        aug[i][j] -= factor * aug[col][j];
+    }
+  }
+  std::array<std::array<mpq_class, 4>, 4> inv;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      inv[i][j] = aug[i][j + 4];
+  return inv;
+}
+
+TEST(Mat4Ops, InverseMatchesExactRationalInverseOnIntegerMatrices) {
+  Rng rng{31};
+  int singular = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Mat4 m;
+    for (auto& row : m.m)
+      for (double& x : row)
+        x = double(int(rng.below(7)) - 3);
+    // Every fourth matrix gets a dependent row, so singular ones are well represented.
+    if (trial % 4 == 0)
+      for (int j = 0; j < 4; ++j)
+        m.m[3][j] = m.m[0][j] - 2 * m.m[1][j];
+    auto exact = exact_inverse(m);
+    auto got = inverse(m);
+    // Small integers: every cofactor and the determinant are exact in doubles.
+    ASSERT_EQ(exact.has_value(), got.has_value());
+    if (!exact) {
+      ++singular;
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        double want = (*exact)[i][j].get_d();
+        EXPECT_NEAR(got->m[i][j], want, 1e-14 * std::max(1.0, std::abs(want)));
+      }
+  }
+  EXPECT_GT(singular, 750);
 }
 
 TEST(CrossMatrix, TimesVectorEqualsCrossProduct) {
