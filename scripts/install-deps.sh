@@ -16,6 +16,8 @@ packages=(
   libbenchmark-dev libopencv-imgproc-dev libcairo2-dev liblcms2-dev
   # halftone quality and end-to-end dithering figures are measured beside ImageMagick
   imagemagick
+  # 3D: OBJ meshes (library); glm and Mesa's OSMesa are test and benchmark oracles only
+  libtinyobjloader-dev libglm-dev libosmesa6-dev
 )
 
 missing=()

@@ -1,0 +1,202 @@
+// The fixed-function 3D pipeline with OpenGL 1.x semantics (GL 1.5 specification,
+// sections 2.10 to 2.14 and 3.3 to 3.5):
+//
+//   vertex arrays -> modelview (eye) -> lighting -> projection (clip) -> primitive assembly
+//   -> homogeneous clipping (frustum and user planes) -> divide -> viewport (window)
+//   -> culling -> rasterization in 64 x 64 tiles (depth test, shading) -> framebuffer
+//
+// Window coordinates are GL's: the origin is the bottom-left corner of the framebuffer,
+// pixel (i, j) covers [i, i + 1) x [j, j + 1) and is sampled at its centre (i + 1/2,
+// j + 1/2). The framebuffer's colour image stores row j at index j (bottom to top), so
+// window and image coordinates are the same numbers.
+//
+// Results are bit-identical for any thread count: tiles are rasterized independently and
+// each tile takes its primitives in submission order.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "rastrum/core/color.hpp"
+#include "rastrum/core/image.hpp"
+#include "rastrum/core/result.hpp"
+#include "rastrum/core/vec.hpp"
+#include "rastrum/render3d/lighting.hpp"
+#include "rastrum/render3d/transform3d.hpp"
+
+namespace rastrum::render3d {
+
+enum class Primitive {
+  points,
+  lines,
+  line_strip,
+  line_loop,
+  triangles,
+  triangle_strip,
+  triangle_fan,
+  quads,
+  quad_strip,
+  polygon
+};
+
+// flat and smooth are GL's; phong interpolates the eye-space normal and position and
+// lights every fragment (beyond GL 1.x).
+enum class ShadeModel { flat, smooth, phong };
+enum class CompareFunc { never, less, equal, lequal, greater, notequal, gequal, always };
+enum class FrontFace { ccw, cw };
+
+// One attribute array in client memory: `size` floats per vertex, `stride` bytes between
+// vertices (0: tightly packed). A null `data` means the attribute is not given and the
+// current value of the state is used for every vertex.
+struct FloatArray {
+  const float* data = nullptr;
+  int size = 0;
+  std::size_t stride = 0;
+};
+// Normalised unsigned bytes (0..255 -> 0..1), as glColorPointer(GL_UNSIGNED_BYTE).
+struct ByteArray {
+  const std::uint8_t* data = nullptr;
+  int size = 0;
+  std::size_t stride = 0;
+};
+
+struct VertexArrays {
+  std::size_t count = 0;  // vertices addressable by index
+  FloatArray positions;   // size 2, 3 or 4 (z = 0, w = 1 filled in)
+  FloatArray normals;     // size 3
+  FloatArray colors;      // size 3 or 4 (a = 1 filled in)
+  ByteArray colors8;      // alternatively, size 3 or 4
+  FloatArray texcoords;   // size 1 to 4 (t = 0, r = 0, q = 1 filled in)
+};
+
+// Vertex data copied once into storage the renderer owns (GL 1.5 buffer objects). It
+// stays valid while the buffer lives; `arrays()` views it for draw calls.
+class VertexBuffer {
+ public:
+  static Result<VertexBuffer> create(const VertexArrays& arrays);
+  const VertexArrays& arrays() const { return view_; }
+
+ private:
+  std::vector<float> positions_, normals_, colors_, texcoords_;
+  std::vector<std::uint8_t> colors8_;
+  VertexArrays view_;
+};
+
+// The state a draw call reads; the defaults are GL's initial state except the viewport,
+// which must be set (`set_viewport_to` sets it to a framebuffer).
+struct RenderState {
+  Mat4 modelview = Mat4::identity();
+  Mat4 projection = Mat4::identity();
+  Viewport viewport;
+  DepthRange depth_range;
+
+  ShadeModel shade_model = ShadeModel::smooth;
+  bool lighting = false;
+  LightingState light;
+  bool normalize = false;       // GL_NORMALIZE
+  bool rescale_normal = false;  // GL_RESCALE_NORMAL
+
+  bool depth_test = false;
+  CompareFunc depth_func = CompareFunc::less;
+  bool depth_mask = true;
+
+  bool cull = false;  // GL_CULL_FACE
+  Faces cull_faces = Faces::back;
+  FrontFace front_face = FrontFace::ccw;
+
+  // User clip planes in eye coordinates (glClipPlane stores the plane times the inverse of
+  // the modelview in force: `set_clip_plane` does that). A point is kept where
+  // plane . (x_e, y_e, z_e, w_e) >= 0.
+  std::array<std::optional<Vec4>, 6> clip_planes;
+
+  double point_size = 1;
+  double line_width = 1;
+
+  RgbaF current_color{1, 1, 1, 1};
+  Vec3d current_normal{0, 0, 1};
+  Vec4 current_texcoord{0, 0, 0, 1};
+
+  void set_viewport_to(int width, int height) { viewport = {0, 0, double(width), double(height)}; }
+};
+
+// glClipPlane: `plane` given in the object coordinates of `modelview`. Error when the
+// modelview is singular or index is not 0..5.
+Status set_clip_plane(RenderState& state, int index, Vec4 plane, const Mat4& modelview);
+
+// Colour (RGBA8, window rows bottom to top) and a 24-bit depth buffer.
+class Framebuffer {
+ public:
+  static constexpr int kDepthBits = 24;
+  static constexpr std::uint32_t kDepthMax = (1u << kDepthBits) - 1;
+
+  // Fails without allocating unless 1 <= width, height <= kMaxImageSide.
+  static Result<Framebuffer> create(int width, int height);
+
+  int width() const { return color_.width(); }
+  int height() const { return color_.height(); }
+  Image& color() { return color_; }
+  const Image& color() const { return color_; }
+  std::span<std::uint32_t> depth() { return depth_; }
+  std::span<const std::uint32_t> depth() const { return depth_; }
+  std::uint32_t depth_at(int i, int j) const {
+    return depth_[std::size_t(j) * std::size_t(width()) + std::size_t(i)];
+  }
+
+  void clear_color(Rgba8 color) { color_.clear(color); }
+  // glClearDepth(d), d clamped to [0, 1]: the buffer holds round(d * kDepthMax).
+  void clear_depth(double d = 1.0);
+
+ private:
+  Image color_;
+  std::vector<std::uint32_t> depth_;
+};
+
+// A draw call: glDrawArrays (no indices: vertices first .. first + count - 1) or
+// glDrawElements (indices into the arrays; first and count select a range of them).
+struct DrawCall {
+  Primitive mode = Primitive::triangles;
+  std::size_t first = 0;
+  std::size_t count = 0;
+  std::span<const std::uint32_t> indices;
+};
+
+// What a draw call did, for tests and for reporting the post-transform cache's effect.
+struct DrawStats {
+  std::uint64_t vertices_transformed = 0;  // each index transformed and lit once per draw
+  std::uint64_t primitives = 0;            // points, lines or triangles assembled
+  std::uint64_t clipped = 0;               // primitives that needed clipping
+  std::uint64_t culled = 0;                // culled by facing or zero area
+  std::uint64_t triangles_rasterized = 0;  // triangles after clipping that reached tiles
+  std::uint64_t fragments = 0;             // fragments that passed every test and were written
+};
+
+class Renderer {
+ public:
+  // threads = 0: one per hardware thread.
+  explicit Renderer(int threads = 0);
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+
+  int threads() const;
+
+  // Runs the whole pipeline for one draw call and returns once its fragments are in the
+  // framebuffer. Errors (nothing drawn): an index or a vertex range outside the arrays, a
+  // missing position array, an empty viewport, invalid lighting state, a non-finite
+  // matrix.
+  Status draw(Framebuffer& target, const RenderState& state, const VertexArrays& arrays,
+              const DrawCall& call);
+
+  const DrawStats& last_stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rastrum::render3d
