@@ -11,6 +11,7 @@ function(rastrum_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(raster)
 add_subdirectory(geometry)

@@ -1,1 +1,7 @@
 rastrum_test(render3d_tests SOURCES transform3d_test.cpp LIBS rastrum::render3d gmpxx gmp)
+# Against Mesa: the Mesa side needs render3d's lighting (RenderState's defaults), the
+# comparisons its pipeline (see tests/support/CMakeLists.txt).
+get_target_property(RASTRUM_RENDER3D_SOURCES rastrum_render3d SOURCES)
+if("lighting.cpp" IN_LIST RASTRUM_RENDER3D_SOURCES)
+  rastrum_test(render3d_mesa_tests SOURCES mesa_compare_test.cpp LIBS rastrum_mesa_reference)
+endif()
