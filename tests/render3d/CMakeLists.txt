@@ -1,4 +1,5 @@
 rastrum_test(render3d_tests SOURCES transform3d_test.cpp LIBS rastrum::render3d gmpxx gmp)
+rastrum_test(render3d_pipeline_tests SOURCES pipeline_test.cpp LIBS rastrum::render3d)
 # Against Mesa: the Mesa side needs render3d's lighting (RenderState's defaults), the
 # comparisons its pipeline (see tests/support/CMakeLists.txt).
 get_target_property(RASTRUM_RENDER3D_SOURCES rastrum_render3d SOURCES)

@@ -1,0 +1,814 @@
+#include "rastrum/render3d/pipeline.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <thread>
+
+#include "render3d/clip_p.hpp"
+#include "render3d/raster3d_p.hpp"
+#include "render3d/worker_pool_p.hpp"
+
+namespace rastrum::render3d {
+
+using detail::Chunk;
+using detail::FragmentState;
+using detail::PlaneMask;
+using detail::TileGrid;
+using detail::WindowVertex;
+
+// ---------------------------------------------------------------------------------------
+// Framebuffer, buffers, clip planes
+
+Result<Framebuffer> Framebuffer::create(int width, int height) {
+  Result<Image> color = Image::create(width, height, {0, 0, 0, 0});
+  if (!color) return color.error();
+  Framebuffer fb;
+  fb.color_ = std::move(color.value());
+  fb.depth_.assign(std::size_t(width) * std::size_t(height), kDepthMax);
+  return fb;
+}
+
+void Framebuffer::clear_depth(double d) {
+  d = std::clamp(std::isnan(d) ? 1.0 : d, 0.0, 1.0);
+  std::fill(depth_.begin(), depth_.end(), std::uint32_t(std::lround(d * kDepthMax)));
+}
+
+namespace {
+
+template <class T>
+Status copy_array(const T* data, int size, std::size_t stride, std::size_t count,
+                  std::vector<T>& out, const char* name, int min_size, int max_size) {
+  if (data == nullptr) return {};
+  if (size < min_size || size > max_size) {
+    return make_error(std::string(name) + " array: " + std::to_string(size) +
+                      " components per vertex, expected " + std::to_string(min_size) + " to " +
+                      std::to_string(max_size));
+  }
+  const std::size_t step = stride == 0 ? std::size_t(size) * sizeof(T) : stride;
+  out.resize(count * std::size_t(size));
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+  for (std::size_t v = 0; v < count; ++v) {
+    std::memcpy(out.data() + v * std::size_t(size), bytes + v * step,
+                std::size_t(size) * sizeof(T));
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<VertexBuffer> VertexBuffer::create(const VertexArrays& arrays) {
+  VertexBuffer b;
+  const std::size_t n = arrays.count;
+  const VertexArrays& a = arrays;
+  if (Status s = copy_array(a.positions.data, a.positions.size, a.positions.stride, n, b.positions_,
+                            "position", 2, 4);
+      !s)
+    return s.error();
+  if (Status s = copy_array(a.normals.data, a.normals.size, a.normals.stride, n, b.normals_,
+                            "normal", 3, 3);
+      !s)
+    return s.error();
+  if (Status s =
+          copy_array(a.colors.data, a.colors.size, a.colors.stride, n, b.colors_, "colour", 3, 4);
+      !s)
+    return s.error();
+  if (Status s = copy_array(a.colors8.data, a.colors8.size, a.colors8.stride, n, b.colors8_,
+                            "colour", 3, 4);
+      !s)
+    return s.error();
+  if (Status s = copy_array(a.texcoords.data, a.texcoords.size, a.texcoords.stride, n, b.texcoords_,
+                            "texture coordinate", 1, 4);
+      !s)
+    return s.error();
+  b.view_.count = n;
+  auto view = [&](const std::vector<float>& v, const FloatArray& src) {
+    return v.empty() && src.data == nullptr ? FloatArray{} : FloatArray{v.data(), src.size, 0};
+  };
+  b.view_.positions = view(b.positions_, a.positions);
+  b.view_.normals = view(b.normals_, a.normals);
+  b.view_.colors = view(b.colors_, a.colors);
+  b.view_.texcoords = view(b.texcoords_, a.texcoords);
+  if (a.colors8.data != nullptr) b.view_.colors8 = {b.colors8_.data(), a.colors8.size, 0};
+  return b;
+}
+
+Status set_clip_plane(RenderState& state, int index, Vec4 plane, const Mat4& modelview) {
+  if (index < 0 || index >= 6) {
+    return make_error("clip plane " + std::to_string(index) + ": expected 0 to 5");
+  }
+  const std::optional<Mat4> inv = inverse(modelview);
+  if (!inv) return make_error("clip plane: the modelview matrix is singular");
+  // The plane is a row vector: p_eye = p_object M^-1.
+  const Mat4& m = *inv;
+  const double p[4] = {plane.x, plane.y, plane.z, plane.w};
+  double out[4];
+  for (int c = 0; c < 4; ++c) {
+    out[c] = 0;
+    for (int r = 0; r < 4; ++r)
+      out[c] += p[r] * m.m[r][c];
+  }
+  state.clip_planes[std::size_t(index)] = Vec4{out[0], out[1], out[2], out[3]};
+  return {};
+}
+
+// ---------------------------------------------------------------------------------------
+// The renderer
+
+namespace {
+
+constexpr std::size_t kVertexBlock = 1024;
+constexpr std::size_t kChunkPrimitives = 1024;
+constexpr std::size_t kBatchChunks = 32;
+
+// Floats per post-transform vertex and where each attribute sits.
+struct Layout {
+  int stride = 8;
+  int front = 4;        // primary colour (phong: the unlit colour), then secondary
+  int back = -1;        // two-sided lighting: back primary, then back secondary
+  int varyings = 4;     // floats interpolated per facing
+  int user_offset = 0;  // user clip distances
+  int user_count = 0;
+};
+
+struct FloatMatrices {
+  float mv[16], mvp[16], normal[9];
+};
+
+bool finite(const Mat4& m) {
+  for (const auto& row : m.m)
+    for (double v : row)
+      if (!std::isfinite(v)) return false;
+  return true;
+}
+
+inline void mul4(const float* m, const float* v, float* out) {
+  for (int r = 0; r < 4; ++r) {
+    out[r] = m[r * 4] * v[0] + m[r * 4 + 1] * v[1] + m[r * 4 + 2] * v[2] + m[r * 4 + 3] * v[3];
+  }
+}
+
+template <class T>
+const T* element(const T* data, int size, std::size_t stride, std::size_t v) {
+  const std::size_t step = stride == 0 ? std::size_t(size) * sizeof(T) : stride;
+  return reinterpret_cast<const T*>(reinterpret_cast<const unsigned char*>(data) + v * step);
+}
+
+// How many vertices a primitive of the mode takes, and how many primitives n vertices
+// make.
+std::size_t primitive_count(Primitive mode, std::size_t n) {
+  switch (mode) {
+    case Primitive::points:
+      return n;
+    case Primitive::lines:
+      return n / 2;
+    case Primitive::line_strip:
+      return n >= 2 ? n - 1 : 0;
+    case Primitive::line_loop:
+      return n >= 2 ? n : 0;
+    case Primitive::triangles:
+      return n / 3;
+    case Primitive::triangle_strip:
+    case Primitive::triangle_fan:
+      return n >= 3 ? n - 2 : 0;
+    case Primitive::quads:
+      return n / 4;
+    case Primitive::quad_strip:
+      return n >= 4 ? (n - 2) / 2 : 0;
+    case Primitive::polygon:
+      return n >= 3 ? 1 : 0;
+  }
+  return 0;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  explicit Impl(int threads) : pool(threads) {}
+
+  detail::WorkerPool pool;
+  DrawStats stats;
+
+  // Per draw.
+  const RenderState* state = nullptr;
+  const VertexArrays* arrays = nullptr;
+  Layout layout;
+  FloatMatrices mats{};
+  float view_scale[3]{}, view_offset[3]{};
+  PlaneMask planes = 0;
+  std::array<Vec4, 6> user_planes{};
+  FragmentState fragment;
+  TileGrid grid;
+
+  std::vector<float> vertices;  // layout.stride floats per vertex
+  std::vector<WindowVertex> window;
+  std::vector<PlaneMask> codes;
+  std::vector<std::uint8_t> used;
+  std::vector<Chunk> chunks;
+  std::vector<std::uint64_t> counts;
+
+  struct Scratch {
+    std::vector<float> polygon, clipped, clip_scratch;
+    std::vector<WindowVertex> window;
+    std::vector<float> eye, normals, light_in, primary, secondary, back_primary, back_secondary;
+  };
+  std::vector<Scratch> scratch;
+
+  Status validate(const Framebuffer& target, const RenderState& s, const VertexArrays& a,
+                  const DrawCall& call) const;
+  void prepare(Framebuffer& target, const RenderState& s);
+  void transform_block(std::size_t begin, std::size_t end, Scratch& sc);
+  WindowVertex to_window(const float* v) const;
+  Rgba8 flat_color(const float* v, bool back) const;
+  void triangle_or_polygon(const std::uint32_t* ids, int n, std::uint32_t provoking, Chunk& chunk,
+                           Scratch& sc, DrawStats& st);
+  void line(std::uint32_t a, std::uint32_t b, std::uint32_t provoking, Chunk& chunk, Scratch& sc,
+            DrawStats& st);
+  void point(std::uint32_t a, Chunk& chunk, DrawStats& st);
+};
+
+Renderer::Renderer(int threads)
+    : impl_(std::make_unique<Impl>(
+          threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency())))) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+int Renderer::threads() const {
+  return impl_->pool.threads();
+}
+const DrawStats& Renderer::last_stats() const {
+  return impl_->stats;
+}
+
+Status Renderer::Impl::validate(const Framebuffer& target, const RenderState& s,
+                                const VertexArrays& a, const DrawCall& call) const {
+  (void)target;
+  if (a.positions.data == nullptr) return make_error("draw: no position array");
+  if (a.positions.size < 2 || a.positions.size > 4) {
+    return make_error("draw: position array of " + std::to_string(a.positions.size) +
+                      " components, expected 2 to 4");
+  }
+  if (a.normals.data != nullptr && a.normals.size != 3) {
+    return make_error("draw: normal array of " + std::to_string(a.normals.size) +
+                      " components, expected 3");
+  }
+  if (a.colors.data != nullptr && (a.colors.size < 3 || a.colors.size > 4)) {
+    return make_error("draw: colour array of " + std::to_string(a.colors.size) +
+                      " components, expected 3 or 4");
+  }
+  if (a.colors8.data != nullptr && (a.colors8.size < 3 || a.colors8.size > 4)) {
+    return make_error("draw: colour array of " + std::to_string(a.colors8.size) +
+                      " components, expected 3 or 4");
+  }
+  const std::size_t available = call.indices.empty() ? a.count : call.indices.size();
+  if (call.first > available || call.count > available - call.first) {
+    return make_error("draw: vertices " + std::to_string(call.first) + " + " +
+                      std::to_string(call.count) + " run past the " + std::to_string(available) +
+                      (call.indices.empty() ? " vertices of the arrays" : " indices"));
+  }
+  if (!call.indices.empty()) {
+    std::uint32_t top = 0;
+    for (std::size_t k = call.first; k < call.first + call.count; ++k)
+      top = std::max(top, call.indices[k]);
+    if (call.count > 0 && top >= a.count) {
+      return make_error("draw: index " + std::to_string(top) + " is past the " +
+                        std::to_string(a.count) + " vertices of the arrays");
+    }
+  }
+  const Viewport& v = s.viewport;
+  constexpr double kMaxOffset = kMaxImageSide;
+  if (!(v.width > 0 && v.height > 0 && v.width <= kMaxImageSide && v.height <= kMaxImageSide)) {
+    return make_error("draw: viewport " + std::to_string(v.width) + " x " +
+                      std::to_string(v.height) + " is empty or larger than " +
+                      std::to_string(kMaxImageSide));
+  }
+  if (!(std::abs(v.x0) <= kMaxOffset && std::abs(v.y0) <= kMaxOffset)) {
+    return make_error("draw: viewport origin outside [-16384, 16384]");
+  }
+  if (!finite(s.modelview) || !finite(s.projection)) {
+    return make_error("draw: a matrix has a non-finite element");
+  }
+  if (!(std::isfinite(s.depth_range.near_value) && std::isfinite(s.depth_range.far_value))) {
+    return make_error("draw: non-finite depth range");
+  }
+  if (!(s.point_size > 0 && s.point_size <= 1024) || !(s.line_width > 0 && s.line_width <= 1024)) {
+    return make_error("draw: point size and line width must be in (0, 1024]");
+  }
+  if (s.lighting || s.shade_model == ShadeModel::phong) {
+    if (Status st = check_lighting(s.light); !st) return st;
+  }
+  return {};
+}
+
+void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
+  state = &s;
+  const bool lit = s.lighting && s.shade_model != ShadeModel::phong;
+  const bool phong = s.shade_model == ShadeModel::phong;
+  Layout l;
+  l.front = 4;
+  if (phong) {
+    l.varyings = 10;  // colour, eye position, eye normal
+  } else {
+    l.varyings = (lit && s.light.model.separate_specular) ? 8 : 4;
+  }
+  int next = l.front + l.varyings;
+  if (lit && s.light.model.two_side) {
+    l.back = next;
+    next += l.varyings;
+  }
+  l.user_offset = next;
+  l.user_count = 0;
+  planes = (1u << detail::kFrustumPlanes) - 1;
+  for (const std::optional<Vec4>& p : s.clip_planes) {
+    if (!p) continue;
+    user_planes[std::size_t(l.user_count)] = *p;
+    planes |= 1u << (detail::kFrustumPlanes + l.user_count);
+    ++l.user_count;
+  }
+  l.stride = next + l.user_count;
+  layout = l;
+
+  const Mat4 mvp = s.projection * s.modelview;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      mats.mv[r * 4 + c] = float(s.modelview.m[r][c]);
+      mats.mvp[r * 4 + c] = float(mvp.m[r][c]);
+    }
+  }
+  // Normals: n_eye = n M^-1 (the inverse transpose of the upper 3x3), GL 1.5 section 2.11.3.
+  std::optional<Mat4> inv = inverse(s.modelview);
+  const Mat4 mi = inv ? *inv : Mat4::identity();
+  double rescale = 1;
+  if (s.rescale_normal) {
+    const double len =
+        std::sqrt(mi.m[2][0] * mi.m[2][0] + mi.m[2][1] * mi.m[2][1] + mi.m[2][2] * mi.m[2][2]);
+    if (len > 0) rescale = 1 / len;
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      mats.normal[r * 3 + c] = float(mi.m[c][r] * rescale);
+
+  const Viewport& v = s.viewport;
+  const DepthRange& d = s.depth_range;
+  const double n = std::clamp(d.near_value, 0.0, 1.0), f = std::clamp(d.far_value, 0.0, 1.0);
+  view_scale[0] = float(v.width / 2);
+  view_offset[0] = float(v.x0 + v.width / 2);
+  view_scale[1] = float(v.height / 2);
+  view_offset[1] = float(v.y0 + v.height / 2);
+  view_scale[2] = float((f - n) / 2);
+  view_offset[2] = float((f + n) / 2);
+
+  fragment.target = &target;
+  const PixelRect vp{std::int64_t(std::floor(v.x0)), std::int64_t(std::floor(v.y0)),
+                     std::int64_t(std::ceil(v.x0 + v.width)) - 1,
+                     std::int64_t(std::ceil(v.y0 + v.height)) - 1};
+  const PixelRect fb = target.color().bounds();
+  fragment.bounds = {std::max(vp.xmin, fb.xmin), std::max(vp.ymin, fb.ymin),
+                     std::min(vp.xmax, fb.xmax), std::min(vp.ymax, fb.ymax)};
+  fragment.depth_test = s.depth_test;
+  fragment.depth_write = s.depth_test && s.depth_mask;
+  fragment.depth_func = s.depth_func;
+  fragment.shade = s.shade_model;
+  fragment.secondary = !phong && lit && s.light.model.separate_specular;
+  fragment.lighting = &s.light;
+  grid.columns = (target.width() + detail::kTileSize - 1) / detail::kTileSize;
+  grid.rows = (target.height() + detail::kTileSize - 1) / detail::kTileSize;
+}
+
+WindowVertex Renderer::Impl::to_window(const float* v) const {
+  WindowVertex w;
+  w.inv_w = 1.0f / v[3];
+  const float xw = v[0] * w.inv_w * view_scale[0] + view_offset[0];
+  const float yw = v[1] * w.inv_w * view_scale[1] + view_offset[1];
+  w.x = std::int32_t(std::lrint(xw * float(detail::kSubpixelOne)));
+  w.y = std::int32_t(std::lrint(yw * float(detail::kSubpixelOne)));
+  w.z = std::clamp(v[2] * w.inv_w * view_scale[2] + view_offset[2], 0.0f, 1.0f);
+  return w;
+}
+
+void Renderer::Impl::transform_block(std::size_t begin, std::size_t end, Scratch& sc) {
+  const RenderState& s = *state;
+  const VertexArrays& a = *arrays;
+  const Layout& l = layout;
+  const bool phong = s.shade_model == ShadeModel::phong;
+  const bool lit = s.lighting && !phong;
+  const bool need_eye = lit || phong || l.user_count > 0;
+  const bool need_normal = lit || phong;
+  const bool use_color_material = s.light.color_material;
+  const std::size_t n = end - begin;
+  sc.eye.resize(n * 4);
+  sc.normals.resize(n * 3);
+  sc.light_in.resize(n * 4);
+  const RgbaF cc = s.current_color;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t v = begin + k;
+    if (!used.empty() && !used[v]) continue;
+    float pos[4] = {0, 0, 0, 1};
+    const float* p = element(a.positions.data, a.positions.size, a.positions.stride, v);
+    for (int c = 0; c < a.positions.size; ++c)
+      pos[c] = p[c];
+    float* out = &vertices[v * std::size_t(l.stride)];
+    mul4(mats.mvp, pos, out);
+    float color[4] = {cc.r, cc.g, cc.b, cc.a};
+    if (a.colors.data != nullptr) {
+      const float* c = element(a.colors.data, a.colors.size, a.colors.stride, v);
+      for (int i = 0; i < a.colors.size; ++i)
+        color[i] = c[i];
+      if (a.colors.size == 3) color[3] = 1;
+    } else if (a.colors8.data != nullptr) {
+      const std::uint8_t* c = element(a.colors8.data, a.colors8.size, a.colors8.stride, v);
+      for (int i = 0; i < a.colors8.size; ++i)
+        color[i] = float(c[i]) * (1.0f / 255.0f);
+      if (a.colors8.size == 3) color[3] = 1;
+    }
+    for (float& c : color)
+      c = std::clamp(c, 0.0f, 1.0f);
+    float* eye = &sc.eye[k * 4];
+    if (need_eye) mul4(mats.mv, pos, eye);
+    float* nrm = &sc.normals[k * 3];
+    if (need_normal) {
+      float in[3] = {float(s.current_normal.x), float(s.current_normal.y),
+                     float(s.current_normal.z)};
+      if (a.normals.data != nullptr) {
+        const float* q = element(a.normals.data, 3, a.normals.stride, v);
+        in[0] = q[0];
+        in[1] = q[1];
+        in[2] = q[2];
+      }
+      for (int r = 0; r < 3; ++r) {
+        nrm[r] = mats.normal[r * 3] * in[0] + mats.normal[r * 3 + 1] * in[1] +
+                 mats.normal[r * 3 + 2] * in[2];
+      }
+      if (s.normalize) {
+        const float len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+        if (len > 0)
+          for (int r = 0; r < 3; ++r)
+            nrm[r] /= len;
+      }
+    }
+    if (lit) {
+      std::copy(color, color + 4, &sc.light_in[k * 4]);
+    } else if (phong) {
+      std::copy(color, color + 4, out + l.front);
+      const float iw = eye[3] != 0 ? 1.0f / eye[3] : 1.0f;
+      out[l.front + 4] = eye[0] * iw;
+      out[l.front + 5] = eye[1] * iw;
+      out[l.front + 6] = eye[2] * iw;
+      std::copy(nrm, nrm + 3, out + l.front + 7);
+    } else {
+      std::copy(color, color + 4, out + l.front);
+    }
+    for (int u = 0; u < l.user_count; ++u) {
+      const Vec4& pl = user_planes[std::size_t(u)];
+      out[l.user_offset + u] = float(pl.x * eye[0] + pl.y * eye[1] + pl.z * eye[2] + pl.w * eye[3]);
+    }
+  }
+  if (lit) {
+    // Unused vertices of the block are lit too, from whatever their scratch slots hold;
+    // nothing reads their results.
+    sc.primary.resize(n * 4);
+    const bool sep = s.light.model.separate_specular;
+    sc.secondary.resize(sep ? n * 4 : 0);
+    LightingBatch batch{
+        sc.eye, sc.normals,
+        use_color_material ? std::span<const float>(sc.light_in) : std::span<const float>{},
+        sc.primary, sc.secondary};
+    light_vertices(s.light, false, batch);
+    for (std::size_t k = 0; k < n; ++k) {
+      float* out = &vertices[(begin + k) * std::size_t(l.stride)];
+      std::copy(&sc.primary[k * 4], &sc.primary[k * 4] + 4, out + l.front);
+      if (sep) std::copy(&sc.secondary[k * 4], &sc.secondary[k * 4] + 4, out + l.front + 4);
+    }
+    if (l.back >= 0) {
+      light_vertices(s.light, true, batch);
+      for (std::size_t k = 0; k < n; ++k) {
+        float* out = &vertices[(begin + k) * std::size_t(l.stride)];
+        std::copy(&sc.primary[k * 4], &sc.primary[k * 4] + 4, out + l.back);
+        if (sep) std::copy(&sc.secondary[k * 4], &sc.secondary[k * 4] + 4, out + l.back + 4);
+      }
+    }
+  }
+  for (std::size_t v = begin; v < end; ++v) {
+    if (!used.empty() && !used[v]) continue;
+    const float* out = &vertices[v * std::size_t(l.stride)];
+    codes[v] = detail::outcode(out, planes, l.user_offset);
+    if (codes[v] == 0) window[v] = to_window(out);
+  }
+}
+
+Rgba8 Renderer::Impl::flat_color(const float* v, bool back) const {
+  const int at = (back && layout.back >= 0) ? layout.back : layout.front;
+  const float* c = v + at;
+  if (fragment.secondary) {
+    return {detail::to_unorm8(c[0] + c[4]), detail::to_unorm8(c[1] + c[5]),
+            detail::to_unorm8(c[2] + c[6]), detail::to_unorm8(c[3])};
+  }
+  return {detail::to_unorm8(c[0]), detail::to_unorm8(c[1]), detail::to_unorm8(c[2]),
+          detail::to_unorm8(c[3])};
+}
+
+void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::uint32_t provoking,
+                                         Chunk& chunk, Scratch& sc, DrawStats& st) {
+  const RenderState& s = *state;
+  const int stride = layout.stride;
+  ++st.primitives;
+  PlaneMask all = ~PlaneMask(0), any = 0;
+  for (int k = 0; k < n; ++k) {
+    all &= codes[ids[k]];
+    any |= codes[ids[k]];
+  }
+  if (all != 0) {
+    ++st.clipped;
+    return;
+  }
+  const WindowVertex* wv;
+  const float* verts = nullptr;  // clipped vertex records, when clipping happened
+  int count = n;
+  if (any == 0) {
+    sc.window.resize(std::size_t(n));
+    for (int k = 0; k < n; ++k)
+      sc.window[std::size_t(k)] = window[ids[k]];
+    wv = sc.window.data();
+  } else {
+    ++st.clipped;
+    sc.polygon.resize(std::size_t(n) * std::size_t(stride));
+    for (int k = 0; k < n; ++k) {
+      std::copy_n(&vertices[std::size_t(ids[k]) * std::size_t(stride)], stride,
+                  &sc.polygon[std::size_t(k) * std::size_t(stride)]);
+    }
+    count = detail::clip_polygon(sc.polygon.data(), n, stride, any, layout.user_offset, sc.clipped,
+                                 sc.clip_scratch);
+    if (count < 3) return;
+    verts = sc.clipped.data();
+    sc.window.resize(std::size_t(count));
+    for (int k = 0; k < count; ++k) {
+      const float* v = verts + std::size_t(k) * std::size_t(stride);
+      if (!(v[3] > 0)) return;  // only the degenerate w = 0 corner can get here
+      sc.window[std::size_t(k)] = to_window(v);
+    }
+    wv = sc.window.data();
+  }
+  // Facing from the signed area in window coordinates (GL 1.5 section 2.14.1).
+  std::int64_t area2 = 0;
+  for (int k = 0; k < count; ++k) {
+    const WindowVertex& p = wv[k];
+    const WindowVertex& q = wv[(k + 1) % count];
+    area2 += std::int64_t(p.x) * q.y - std::int64_t(q.x) * p.y;
+  }
+  if (area2 == 0) {
+    ++st.culled;
+    return;
+  }
+  const bool ccw = area2 > 0;
+  const bool front = ccw == (s.front_face == FrontFace::ccw);
+  if (s.cull && (s.cull_faces == Faces::front_and_back || (s.cull_faces == Faces::back && !front) ||
+                 (s.cull_faces == Faces::front && front))) {
+    ++st.culled;
+    return;
+  }
+  const bool back = !front;
+  const int offset = (back && layout.back >= 0) ? layout.back : layout.front;
+  const float* prov = &vertices[std::size_t(provoking) * std::size_t(stride)];
+  const Rgba8 flat = fragment.shade == ShadeModel::flat ? flat_color(prov, back) : Rgba8{};
+  for (int k = 0; k < count; ++k) {
+    WindowVertex& w = sc.window[std::size_t(k)];
+    w.varyings = (verts != nullptr ? verts + std::size_t(k) * std::size_t(stride)
+                                   : &vertices[std::size_t(ids[k]) * std::size_t(stride)]) +
+                 offset;
+  }
+  const int varyings = fragment.shade == ShadeModel::flat ? 0 : layout.varyings;
+  const std::size_t before = chunk.triangles.size();
+  for (int k = 1; k + 1 < count; ++k) {
+    detail::setup_triangle(fragment, grid, wv[0], wv[k], wv[k + 1], varyings, back, flat, chunk);
+  }
+  st.triangles_rasterized += chunk.triangles.size() - before;
+}
+
+void Renderer::Impl::line(std::uint32_t a, std::uint32_t b, std::uint32_t provoking, Chunk& chunk,
+                          Scratch& sc, DrawStats& st) {
+  const int stride = layout.stride;
+  ++st.primitives;
+  const PlaneMask ca = codes[a], cb = codes[b];
+  if ((ca & cb) != 0) {
+    ++st.clipped;
+    return;
+  }
+  WindowVertex wa, wb;
+  const float* va = &vertices[std::size_t(a) * std::size_t(stride)];
+  const float* vb = &vertices[std::size_t(b) * std::size_t(stride)];
+  if ((ca | cb) == 0) {
+    wa = window[a];
+    wb = window[b];
+    wa.varyings = va + layout.front;
+    wb.varyings = vb + layout.front;
+  } else {
+    ++st.clipped;
+    float t0, t1;
+    if (!detail::clip_segment(va, vb, ca | cb, layout.user_offset, t0, t1)) return;
+    sc.polygon.resize(2 * std::size_t(stride));
+    float* na = sc.polygon.data();
+    float* nb = na + stride;
+    for (int k = 0; k < stride; ++k) {
+      na[k] = va[k] + t0 * (vb[k] - va[k]);
+      nb[k] = va[k] + t1 * (vb[k] - va[k]);
+    }
+    if (!(na[3] > 0 && nb[3] > 0)) return;
+    wa = to_window(na);
+    wb = to_window(nb);
+    wa.varyings = na + layout.front;
+    wb.varyings = nb + layout.front;
+  }
+  const bool flat = fragment.shade == ShadeModel::flat;
+  const Rgba8 color =
+      flat ? flat_color(&vertices[std::size_t(provoking) * std::size_t(stride)], false) : Rgba8{};
+  const int varyings = fragment.shade == ShadeModel::phong ? 4 : layout.varyings;
+  detail::setup_line(fragment, grid, wa, wb, flat ? 0 : varyings, state->line_width, flat, color,
+                     chunk);
+}
+
+void Renderer::Impl::point(std::uint32_t a, Chunk& chunk, DrawStats& st) {
+  ++st.primitives;
+  if (codes[a] != 0) {
+    ++st.clipped;
+    return;
+  }
+  const WindowVertex& w = window[a];
+  const float* v = &vertices[std::size_t(a) * std::size_t(layout.stride)];
+  constexpr float kToPixels = 1.0f / detail::kSubpixelOne;
+  detail::setup_point(fragment, grid, float(w.x) * kToPixels, float(w.y) * kToPixels, w.z,
+                      state->point_size, flat_color(v, false), chunk);
+}
+
+Status Renderer::draw(Framebuffer& target, const RenderState& state, const VertexArrays& arrays,
+                      const DrawCall& call) {
+  Impl& m = *impl_;
+  m.stats = {};
+  if (Status s = m.validate(target, state, arrays, call); !s) return s;
+  m.arrays = &arrays;
+  m.prepare(target, state);
+  const std::size_t n = call.count;
+  const std::size_t primitives = primitive_count(call.mode, n);
+  if (primitives == 0) return {};
+  const bool indexed = !call.indices.empty();
+  auto id = [&](std::size_t k) -> std::uint32_t {
+    return indexed ? call.indices[call.first + k] : std::uint32_t(call.first + k);
+  };
+  if (!indexed && call.first + n > std::size_t(UINT32_MAX)) {
+    return make_error("draw: more than 2^32 vertices");
+  }
+
+  // Vertex stage: every vertex the call uses, once (the post-transform cache: an index
+  // shared by several primitives is transformed and lit once per draw).
+  std::size_t lo = indexed ? SIZE_MAX : call.first, hi = indexed ? 0 : call.first + n;
+  m.used.clear();
+  if (indexed) {
+    m.used.assign(arrays.count, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t v = id(k);
+      m.used[v] = 1;
+      lo = std::min<std::size_t>(lo, v);
+      hi = std::max<std::size_t>(hi, std::size_t(v) + 1);
+    }
+  }
+  m.vertices.resize(hi * std::size_t(m.layout.stride));
+  m.window.resize(hi);
+  m.codes.resize(hi);
+  if (m.scratch.size() < std::size_t(m.pool.threads()))
+    m.scratch.resize(std::size_t(m.pool.threads()));
+  const std::size_t blocks = (hi - lo + kVertexBlock - 1) / kVertexBlock;
+  m.pool.run(blocks, [&](std::size_t b, int worker) {
+    const std::size_t begin = lo + b * kVertexBlock;
+    m.transform_block(begin, std::min(hi, begin + kVertexBlock), m.scratch[std::size_t(worker)]);
+  });
+  if (indexed) {
+    std::uint64_t count = 0;
+    for (std::size_t v = lo; v < hi; ++v)
+      count += m.used[v];
+    m.stats.vertices_transformed = count;
+  } else {
+    m.stats.vertices_transformed = n;
+  }
+
+  // Primitive stage and rasterization, batch by batch: chunks of primitives are set up in
+  // parallel, then tiles are rasterized in parallel, each taking the chunks in order.
+  const std::size_t tiles = std::size_t(m.grid.count());
+  const std::size_t total_chunks = (primitives + kChunkPrimitives - 1) / kChunkPrimitives;
+  m.chunks.resize(std::min(total_chunks, kBatchChunks));
+  for (Chunk& c : m.chunks)
+    c.bins.resize(tiles);
+  std::vector<DrawStats> chunk_stats(m.chunks.size());
+  std::vector<std::uint32_t> tile_list;
+  std::vector<std::uint8_t> tile_seen(tiles);
+  for (std::size_t first_chunk = 0; first_chunk < total_chunks; first_chunk += kBatchChunks) {
+    const std::size_t batch = std::min(kBatchChunks, total_chunks - first_chunk);
+    m.pool.run(batch, [&](std::size_t c, int worker) {
+      Chunk& chunk = m.chunks[c];
+      Impl::Scratch& sc = m.scratch[std::size_t(worker)];
+      DrawStats& st = chunk_stats[c];
+      const std::size_t p0 = (first_chunk + c) * kChunkPrimitives;
+      const std::size_t p1 = std::min(primitives, p0 + kChunkPrimitives);
+      std::uint32_t ids[4];
+      for (std::size_t p = p0; p < p1; ++p) {
+        switch (call.mode) {
+          case Primitive::points:
+            m.point(id(p), chunk, st);
+            break;
+          case Primitive::lines:
+            m.line(id(2 * p), id(2 * p + 1), id(2 * p + 1), chunk, sc, st);
+            break;
+          case Primitive::line_strip:
+            m.line(id(p), id(p + 1), id(p + 1), chunk, sc, st);
+            break;
+          case Primitive::line_loop:
+            if (p + 1 < n) {
+              m.line(id(p), id(p + 1), id(p + 1), chunk, sc, st);
+            } else {
+              m.line(id(p), id(0), id(0), chunk, sc, st);
+            }
+            break;
+          case Primitive::triangles:
+            ids[0] = id(3 * p);
+            ids[1] = id(3 * p + 1);
+            ids[2] = id(3 * p + 2);
+            m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st);
+            break;
+          case Primitive::triangle_strip:
+            // Odd triangles swap their first two vertices to keep the strip's orientation.
+            ids[0] = id(p % 2 == 0 ? p : p + 1);
+            ids[1] = id(p % 2 == 0 ? p + 1 : p);
+            ids[2] = id(p + 2);
+            m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st);
+            break;
+          case Primitive::triangle_fan:
+            ids[0] = id(0);
+            ids[1] = id(p + 1);
+            ids[2] = id(p + 2);
+            m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st);
+            break;
+          case Primitive::quads:
+            for (int k = 0; k < 4; ++k)
+              ids[k] = id(4 * p + std::size_t(k));
+            m.triangle_or_polygon(ids, 4, ids[3], chunk, sc, st);
+            break;
+          case Primitive::quad_strip:
+            ids[0] = id(2 * p);
+            ids[1] = id(2 * p + 1);
+            ids[2] = id(2 * p + 3);
+            ids[3] = id(2 * p + 2);
+            m.triangle_or_polygon(ids, 4, ids[2], chunk, sc, st);
+            break;
+          case Primitive::polygon: {
+            std::vector<std::uint32_t> all(n);
+            for (std::size_t k = 0; k < n; ++k)
+              all[k] = id(k);
+            m.triangle_or_polygon(all.data(), int(n), all[0], chunk, sc, st);
+            break;
+          }
+        }
+      }
+    });
+    tile_list.clear();
+    for (std::size_t c = 0; c < batch; ++c) {
+      for (std::uint32_t t : m.chunks[c].touched) {
+        if (!tile_seen[t]) {
+          tile_seen[t] = 1;
+          tile_list.push_back(t);
+        }
+      }
+    }
+    m.counts.assign(tile_list.size(), 0);
+    m.pool.run(tile_list.size(), [&](std::size_t k, int) {
+      const int tile = int(tile_list[k]);
+      std::uint64_t written = 0;
+      for (std::size_t c = 0; c < batch; ++c) {
+        written += detail::raster_tile(m.fragment, m.grid, m.chunks[c], tile);
+      }
+      m.counts[k] = written;
+    });
+    for (std::uint64_t w : m.counts)
+      m.stats.fragments += w;
+    for (std::uint32_t t : tile_list)
+      tile_seen[t] = 0;
+    for (std::size_t c = 0; c < batch; ++c) {
+      Chunk& chunk = m.chunks[c];
+      for (std::uint32_t t : chunk.touched)
+        chunk.bins[t].clear();
+      chunk.touched.clear();
+      chunk.triangles.clear();
+      chunk.lines.clear();
+      chunk.points.clear();
+      chunk.pool.clear();
+    }
+  }
+  for (const DrawStats& st : chunk_stats) {
+    m.stats.primitives += st.primitives;
+    m.stats.clipped += st.clipped;
+    m.stats.culled += st.culled;
+    m.stats.triangles_rasterized += st.triangles_rasterized;
+  }
+  return {};
+}
+
+}  // namespace rastrum::render3d

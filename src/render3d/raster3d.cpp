@@ -1,0 +1,365 @@
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "render3d/raster3d_p.hpp"
+
+namespace rastrum::render3d::detail {
+
+namespace {
+
+PixelRect tile_rect(const TileGrid& grid, int tile) {
+  const std::int64_t tx = tile % grid.columns, ty = tile / grid.columns;
+  return {tx * kTileSize, ty * kTileSize, tx * kTileSize + kTileSize - 1,
+          ty * kTileSize + kTileSize - 1};
+}
+
+void bin(const TileGrid& grid, PixelRect box, std::uint32_t entry, Chunk& chunk) {
+  const int tx0 = int(box.xmin / kTileSize), tx1 = int(box.xmax / kTileSize);
+  const int ty0 = int(box.ymin / kTileSize), ty1 = int(box.ymax / kTileSize);
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      const int tile = ty * grid.columns + tx;
+      std::vector<std::uint32_t>& b = chunk.bins[std::size_t(tile)];
+      if (b.empty()) chunk.touched.push_back(std::uint32_t(tile));
+      b.push_back(entry);
+    }
+  }
+}
+
+PixelRect intersect(PixelRect a, PixelRect b) {
+  return {std::max(a.xmin, b.xmin), std::max(a.ymin, b.ymin), std::min(a.xmax, b.xmax),
+          std::min(a.ymax, b.ymax)};
+}
+
+// Plane f(px, py) = f0 + dfdx (px - ox) + dfdy (py - oy) through three values.
+struct PlaneSetup {
+  float x1, y1, x2, y2, inv_det;
+  void fit(float f0, float f1, float f2, float* out) const {
+    const float d1 = f1 - f0, d2 = f2 - f0;
+    out[0] = f0;
+    out[1] = (d1 * y2 - d2 * y1) * inv_det;
+    out[2] = (d2 * x1 - d1 * x2) * inv_det;
+  }
+};
+
+bool depth_passes(CompareFunc f, std::uint32_t incoming, std::uint32_t stored) {
+  switch (f) {
+    case CompareFunc::never:
+      return false;
+    case CompareFunc::less:
+      return incoming < stored;
+    case CompareFunc::equal:
+      return incoming == stored;
+    case CompareFunc::lequal:
+      return incoming <= stored;
+    case CompareFunc::greater:
+      return incoming > stored;
+    case CompareFunc::notequal:
+      return incoming != stored;
+    case CompareFunc::gequal:
+      return incoming >= stored;
+    case CompareFunc::always:
+      return true;
+  }
+  return false;
+}
+
+std::uint32_t depth_value(float z) {
+  z = z < 0 ? 0 : (z > 1 ? 1 : z);
+  return static_cast<std::uint32_t>(std::lrint(double(z) * Framebuffer::kDepthMax));
+}
+
+// Depth test and write for one fragment; true when the fragment survives.
+inline bool depth_stage(const FragmentState& s, std::uint32_t* depth, float z) {
+  if (!s.depth_test) return true;
+  const std::uint32_t incoming = depth_value(z);
+  if (!depth_passes(s.depth_func, incoming, *depth)) return false;
+  if (s.depth_write) *depth = incoming;
+  return true;
+}
+
+Rgba8 lit_fragment(const FragmentState& s, const float* v, bool back) {
+  // v: colour (4), eye position (3), eye normal (3), already perspective-corrected.
+  Vec3d n{v[7], v[8], v[9]};
+  const double len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+  if (len > 0) n = {n.x / len, n.y / len, n.z / len};
+  const bool two_side = s.lighting->model.two_side;
+  const LitColor c = light_vertex(*s.lighting, Vec4{v[4], v[5], v[6], 1.0}, n,
+                                  RgbaF{v[0], v[1], v[2], v[3]}, back && two_side);
+  return {to_unorm8(c.primary.r + c.secondary.r), to_unorm8(c.primary.g + c.secondary.g),
+          to_unorm8(c.primary.b + c.secondary.b), to_unorm8(c.primary.a)};
+}
+
+std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const TriangleRecord& t,
+                              PixelRect clip) {
+  Image& image = s.target->color();
+  std::uint32_t* depth = s.target->depth().data();
+  const std::size_t width = std::size_t(image.width());
+  Rgba8* pixels = image.pixels().data();
+  const TriangleEdges e = triangle_edges(t.x, t.y);
+  const PixelRect r = intersect(t.box, clip);
+  std::uint64_t written = 0;
+  const float* planes = chunk.pool.data() + t.planes;
+  const int n = t.plane_count;
+
+  if (s.shade == ShadeModel::flat && !s.depth_test) {
+    edge_spans(e, r.ymin, r.ymax, r.xmin, r.xmax,
+               [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
+                 std::fill(pixels + std::size_t(j) * width + std::size_t(i0),
+                           pixels + std::size_t(j) * width + std::size_t(i1) + 1, t.flat);
+                 written += std::uint64_t(i1 - i0 + 1);
+               });
+    return written;
+  }
+  float values[16];
+  edge_spans(e, r.ymin, r.ymax, r.xmin, r.xmax,
+             [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
+               const float fy = float(j) + 0.5f - t.oy;
+               Rgba8* row = pixels + std::size_t(j) * width;
+               std::uint32_t* zrow = depth + std::size_t(j) * width;
+               for (std::int64_t i = i0; i <= i1; ++i) {
+                 const float fx = float(i) + 0.5f - t.ox;
+                 const float z = t.z0 + t.dzdx * fx + t.dzdy * fy;
+                 if (!depth_stage(s, zrow + i, z)) continue;
+                 ++written;
+                 if (s.shade == ShadeModel::flat) {
+                   row[i] = t.flat;
+                   continue;
+                 }
+                 int first = 0;
+                 float scale = 1;
+                 if (t.perspective) {
+                   scale = 1.0f / (planes[0] + planes[1] * fx + planes[2] * fy);
+                   first = 1;
+                 }
+                 for (int k = first; k < n; ++k) {
+                   const float* p = planes + 3 * k;
+                   values[k - first] = (p[0] + p[1] * fx + p[2] * fy) * scale;
+                 }
+                 if (s.shade == ShadeModel::phong) {
+                   row[i] = lit_fragment(s, values, t.back_facing);
+                 } else if (s.secondary) {
+                   row[i] = {to_unorm8(values[0] + values[4]), to_unorm8(values[1] + values[5]),
+                             to_unorm8(values[2] + values[6]), to_unorm8(values[3])};
+                 } else {
+                   row[i] = {to_unorm8(values[0]), to_unorm8(values[1]), to_unorm8(values[2]),
+                             to_unorm8(values[3])};
+                 }
+               }
+             });
+  return written;
+}
+
+std::uint64_t raster_line(const FragmentState& s, const Chunk& chunk, const LineRecord& l,
+                          PixelRect clip) {
+  Image& image = s.target->color();
+  std::uint32_t* depth = s.target->depth().data();
+  const std::size_t width = std::size_t(image.width());
+  const std::int64_t dx = std::int64_t(l.xb) - l.xa, dy = std::int64_t(l.yb) - l.ya;
+  const bool x_major = std::abs(dx) >= std::abs(dy);
+  const double len2 = double(dx) * double(dx) + double(dy) * double(dy);
+  const float* attr = chunk.pool.data() + l.attributes;
+  const int w = l.width;
+  const int below = (w - 1) / 2;  // the wide line's run starts this far below the centre
+  std::uint64_t written = 0;
+  // The width-1 fragments may sit up to `below` pixels outside the tile and still widen
+  // into it.
+  PixelRect wide = clip;
+  if (x_major) {
+    wide.ymin -= w - 1 - below;
+    wide.ymax += below;
+  } else {
+    wide.xmin -= w - 1 - below;
+    wide.xmax += below;
+  }
+  line_fragments(l.xa, l.ya, l.xb, l.yb, wide, [&](std::int64_t i, std::int64_t j) {
+    // t of the fragment centre projected on the segment (GL 1.5 section 3.4.1).
+    const double px = double(i * kSubpixelOne + kSubpixelHalf) - l.xa;
+    const double py = double(j * kSubpixelOne + kSubpixelHalf) - l.ya;
+    const float t = float(std::clamp((px * dx + py * dy) / len2, 0.0, 1.0));
+    const float z = l.za + t * (l.zb - l.za);
+    Rgba8 color = l.flat;
+    if (!l.flat_shaded) {
+      const float qa = (1 - t) * l.inv_wa, qb = t * l.inv_wb;
+      const float inv = 1.0f / (qa + qb);
+      float c[8];
+      for (int k = 0; k < l.count; ++k)
+        c[k] = (qa * attr[k] + qb * attr[l.count + k]) * inv;
+      if (s.secondary) {
+        color = {to_unorm8(c[0] + c[4]), to_unorm8(c[1] + c[5]), to_unorm8(c[2] + c[6]),
+                 to_unorm8(c[3])};
+      } else {
+        color = {to_unorm8(c[0]), to_unorm8(c[1]), to_unorm8(c[2]), to_unorm8(c[3])};
+      }
+    }
+    for (int k = 0; k < w; ++k) {
+      const std::int64_t fi = x_major ? i : i - below + k;
+      const std::int64_t fj = x_major ? j - below + k : j;
+      if (!clip.contains(fi, fj) || !s.bounds.contains(fi, fj)) continue;
+      const std::size_t at = std::size_t(fj) * width + std::size_t(fi);
+      if (!depth_stage(s, depth + at, z)) continue;
+      image.pixels()[at] = color;
+      ++written;
+    }
+  });
+  return written;
+}
+
+std::uint64_t raster_point(const FragmentState& s, const PointRecord& p, PixelRect clip) {
+  Image& image = s.target->color();
+  std::uint32_t* depth = s.target->depth().data();
+  const std::size_t width = std::size_t(image.width());
+  const PixelRect r = intersect(p.square, clip);
+  std::uint64_t written = 0;
+  for (std::int64_t j = r.ymin; j <= r.ymax; ++j) {
+    for (std::int64_t i = r.xmin; i <= r.xmax; ++i) {
+      const std::size_t at = std::size_t(j) * width + std::size_t(i);
+      if (!depth_stage(s, depth + at, p.z)) continue;
+      image.pixels()[at] = p.color;
+      ++written;
+    }
+  }
+  return written;
+}
+
+}  // namespace
+
+void setup_triangle(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
+                    const WindowVertex& b, const WindowVertex& c, int varying_count,
+                    bool back_facing, Rgba8 flat, Chunk& chunk) {
+  const std::int64_t area2 = (std::int64_t(b.x) - a.x) * (std::int64_t(c.y) - a.y) -
+                             (std::int64_t(c.x) - a.x) * (std::int64_t(b.y) - a.y);
+  if (area2 == 0) return;
+  const WindowVertex* v[3] = {&a, &b, &c};
+  if (area2 < 0) std::swap(v[1], v[2]);
+  TriangleRecord t;
+  for (int k = 0; k < 3; ++k) {
+    t.x[std::size_t(k)] = v[k]->x;
+    t.y[std::size_t(k)] = v[k]->y;
+  }
+  const PixelRect box{first_centre(std::min({t.x[0], t.x[1], t.x[2]})),
+                      first_centre(std::min({t.y[0], t.y[1], t.y[2]})),
+                      last_centre(std::max({t.x[0], t.x[1], t.x[2]})),
+                      last_centre(std::max({t.y[0], t.y[1], t.y[2]}))};
+  t.box = intersect(box, state.bounds);
+  if (t.box.empty()) return;
+  t.back_facing = back_facing;
+  t.flat = flat;
+  constexpr float kToPixels = 1.0f / kSubpixelOne;
+  t.ox = float(t.x[0]) * kToPixels;
+  t.oy = float(t.y[0]) * kToPixels;
+  PlaneSetup plane;
+  plane.x1 = float(t.x[1] - t.x[0]) * kToPixels;
+  plane.y1 = float(t.y[1] - t.y[0]) * kToPixels;
+  plane.x2 = float(t.x[2] - t.x[0]) * kToPixels;
+  plane.y2 = float(t.y[2] - t.y[0]) * kToPixels;
+  plane.inv_det = float(double(kSubpixelOne) * kSubpixelOne / double(std::abs(area2)));
+  float zp[3];
+  plane.fit(v[0]->z, v[1]->z, v[2]->z, zp);
+  t.z0 = zp[0];
+  t.dzdx = zp[1];
+  t.dzdy = zp[2];
+  t.planes = std::uint32_t(chunk.pool.size());
+  if (state.shade != ShadeModel::flat && varying_count > 0) {
+    t.perspective = !(v[0]->inv_w == v[1]->inv_w && v[1]->inv_w == v[2]->inv_w);
+    t.plane_count = std::uint8_t(varying_count + (t.perspective ? 1 : 0));
+    chunk.pool.resize(chunk.pool.size() + 3 * std::size_t(t.plane_count));
+    float* out = chunk.pool.data() + t.planes;
+    if (t.perspective) {
+      plane.fit(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w, out);
+      out += 3;
+      for (int k = 0; k < varying_count; ++k, out += 3) {
+        plane.fit(v[0]->varyings[k] * v[0]->inv_w, v[1]->varyings[k] * v[1]->inv_w,
+                  v[2]->varyings[k] * v[2]->inv_w, out);
+      }
+    } else {
+      for (int k = 0; k < varying_count; ++k, out += 3) {
+        plane.fit(v[0]->varyings[k], v[1]->varyings[k], v[2]->varyings[k], out);
+      }
+    }
+  }
+  const std::uint32_t index = std::uint32_t(chunk.triangles.size());
+  chunk.triangles.push_back(t);
+  bin(grid, t.box, kTriangleRecord << 30 | index, chunk);
+}
+
+void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
+                const WindowVertex& b, int varying_count, double width, bool flat_shaded,
+                Rgba8 flat, Chunk& chunk) {
+  if (a.x == b.x && a.y == b.y) return;
+  LineRecord l;
+  l.xa = a.x;
+  l.ya = a.y;
+  l.xb = b.x;
+  l.yb = b.y;
+  l.za = a.z;
+  l.zb = b.z;
+  l.inv_wa = a.inv_w;
+  l.inv_wb = b.inv_w;
+  l.width = std::max(1, int(std::lround(width)));
+  l.flat_shaded = flat_shaded || varying_count == 0;
+  l.flat = flat;
+  const std::int64_t grow = l.width;  // wide lines spread up to width pixels sideways
+  PixelRect box{floor_div(std::min(a.x, b.x), kSubpixelOne) - grow,
+                floor_div(std::min(a.y, b.y), kSubpixelOne) - grow,
+                floor_div(std::max(a.x, b.x), kSubpixelOne) + grow,
+                floor_div(std::max(a.y, b.y), kSubpixelOne) + grow};
+  l.box = intersect(box, state.bounds);
+  if (l.box.empty()) return;
+  l.attributes = std::uint32_t(chunk.pool.size());
+  if (!l.flat_shaded) {
+    l.count = std::uint8_t(varying_count);
+    chunk.pool.insert(chunk.pool.end(), a.varyings, a.varyings + varying_count);
+    chunk.pool.insert(chunk.pool.end(), b.varyings, b.varyings + varying_count);
+  }
+  const std::uint32_t index = std::uint32_t(chunk.lines.size());
+  chunk.lines.push_back(l);
+  bin(grid, l.box, kLineRecord << 30 | index, chunk);
+}
+
+void setup_point(const FragmentState& state, const TileGrid& grid, float x, float y, float z,
+                 double size, Rgba8 color, Chunk& chunk) {
+  // GL 1.5 section 3.3: an odd size centres the square on the pixel holding the point, an
+  // even size on the nearest pixel corner.
+  const std::int64_t w = std::max<std::int64_t>(1, std::llround(size));
+  std::int64_t i0, j0;
+  if (w % 2 == 1) {
+    i0 = std::int64_t(std::floor(x)) - (w - 1) / 2;
+    j0 = std::int64_t(std::floor(y)) - (w - 1) / 2;
+  } else {
+    i0 = std::int64_t(std::floor(x + 0.5f)) - w / 2;
+    j0 = std::int64_t(std::floor(y + 0.5f)) - w / 2;
+  }
+  PointRecord p;
+  p.square = intersect({i0, j0, i0 + w - 1, j0 + w - 1}, state.bounds);
+  if (p.square.empty()) return;
+  p.z = z;
+  p.color = color;
+  const std::uint32_t index = std::uint32_t(chunk.points.size());
+  chunk.points.push_back(p);
+  bin(grid, p.square, kPointRecord << 30 | index, chunk);
+}
+
+std::uint64_t raster_tile(const FragmentState& state, const TileGrid& grid, const Chunk& chunk,
+                          int tile) {
+  const PixelRect clip = intersect(tile_rect(grid, tile), state.bounds);
+  std::uint64_t written = 0;
+  for (std::uint32_t entry : chunk.bins[std::size_t(tile)]) {
+    const std::uint32_t index = entry & ((1u << 30) - 1);
+    switch (entry >> 30) {
+      case kTriangleRecord:
+        written += raster_triangle(state, chunk, chunk.triangles[index], clip);
+        break;
+      case kLineRecord:
+        written += raster_line(state, chunk, chunk.lines[index], clip);
+        break;
+      default:
+        written += raster_point(state, chunk.points[index], clip);
+        break;
+    }
+  }
+  return written;
+}
+
+}  // namespace rastrum::render3d::detail

@@ -1,0 +1,133 @@
+// Triangle, line and point setup and tile rasterization with OpenGL's rules (GL 1.5
+// sections 3.3 to 3.5), private to render3d.
+//
+// Window coordinates are snapped to fixed point with kSubpixelBits fractional bits. Edge
+// functions are evaluated exactly in 64-bit integers at pixel centres (i + 1/2, j + 1/2):
+// with |x|, |y| <= 2^23 in fixed point (window coordinates within [-2^14, 2^15], which the
+// viewport bounds guarantee after clipping), a product of two coordinate differences is at
+// most 2^48, far from 2^63.
+//
+// Tie rule (shared edges drawn exactly once): a pixel centre on an edge belongs to the
+// triangle when the edge is a left edge (it runs downward, interior to its right) or a
+// bottom edge (horizontal, interior above), in y-up window coordinates. This is Mesa
+// llvmpipe's rule for GL's lower-left origin.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "rastrum/core/image.hpp"
+#include "rastrum/render3d/pipeline.hpp"
+
+namespace rastrum::render3d::detail {
+
+inline constexpr int kSubpixelBits = 8;
+inline constexpr std::int32_t kSubpixelOne = 1 << kSubpixelBits;
+inline constexpr std::int32_t kSubpixelHalf = kSubpixelOne / 2;
+inline constexpr int kTileSize = 64;
+
+// Per-draw state the fragment stage reads.
+struct FragmentState {
+  Framebuffer* target = nullptr;
+  PixelRect bounds;  // viewport meets framebuffer
+  bool depth_test = false;
+  bool depth_write = false;
+  CompareFunc depth_func = CompareFunc::less;
+  ShadeModel shade = ShadeModel::smooth;
+  bool secondary = false;                   // smooth: planes 4..7 hold the secondary colour
+  const LightingState* lighting = nullptr;  // phong: lit per fragment
+};
+
+// A vertex after the divide and the viewport transform.
+struct WindowVertex {
+  std::int32_t x = 0, y = 0;  // fixed point
+  float z = 0;                // window depth, 0..1
+  float inv_w = 1;            // 1 / w_clip
+  const float* varyings = nullptr;
+};
+
+struct TriangleRecord {
+  std::array<std::int32_t, 3> x, y;  // fixed point, counter-clockwise
+  PixelRect box;                     // pixels whose centres can be inside
+  float ox = 0, oy = 0;              // reference point (vertex 0) in pixels
+  float z0 = 0, dzdx = 0, dzdy = 0;  // depth plane about the reference point
+  std::uint32_t planes = 0;          // offset of the attribute planes in the pool
+  std::uint8_t plane_count = 0;
+  bool perspective = false;  // plane 0 is 1/w; the others hold attribute / w
+  bool back_facing = false;
+  Rgba8 flat;  // flat shading: the provoking vertex's colour
+};
+
+struct LineRecord {
+  std::int32_t xa = 0, ya = 0, xb = 0, yb = 0;  // fixed point
+  PixelRect box;
+  float za = 0, zb = 0, inv_wa = 1, inv_wb = 1;
+  std::uint32_t attributes = 0;  // pool offset: count values at a, then count at b
+  std::uint8_t count = 0;
+  int width = 1;
+  bool flat_shaded = true;
+  Rgba8 flat;
+};
+
+struct PointRecord {
+  PixelRect square;
+  float z = 0;
+  Rgba8 color;
+};
+
+// Records of one chunk of primitives and, per tile, the records touching it in order.
+struct Chunk {
+  std::vector<TriangleRecord> triangles;
+  std::vector<LineRecord> lines;
+  std::vector<PointRecord> points;
+  std::vector<float> pool;
+  std::vector<std::vector<std::uint32_t>> bins;  // entry = kind << 30 | index
+  std::vector<std::uint32_t> touched;            // tiles with a non-empty bin
+  std::uint64_t rasterized = 0;
+};
+
+enum RecordKind : std::uint32_t { kTriangleRecord = 0, kLineRecord = 1, kPointRecord = 2 };
+
+struct TileGrid {
+  int columns = 0, rows = 0;
+  int count() const { return columns * rows; }
+};
+
+// Setup: fills a record (colours resolved for the primitive's facing by the caller) and
+// bins it into the tiles its box touches. `varyings` values per vertex: smooth shading
+// interpolates `count` of them. flat: colour already resolved in `flat`.
+void setup_triangle(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
+                    const WindowVertex& b, const WindowVertex& c, int varying_count,
+                    bool back_facing, Rgba8 flat, Chunk& chunk);
+void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
+                const WindowVertex& b, int varying_count, double width, bool flat_shaded,
+                Rgba8 flat, Chunk& chunk);
+void setup_point(const FragmentState& state, const TileGrid& grid, float x, float y, float z,
+                 double size, Rgba8 color, Chunk& chunk);
+
+// Rasterizes every record of `chunk` binned to `tile`, in order, inside the tile.
+// Returns the number of fragments written.
+std::uint64_t raster_tile(const FragmentState& state, const TileGrid& grid, const Chunk& chunk,
+                          int tile);
+
+// Fixed-point coverage for tests: calls emit(j, x0, x1) for each row of pixels inside the
+// triangle (fixed-point vertices in any order; zero area covers nothing) within `clip`.
+template <class Emit>
+void triangle_spans(std::array<std::int32_t, 3> x, std::array<std::int32_t, 3> y, PixelRect clip,
+                    Emit&& emit);
+
+// Pixels produced by the diamond-exit rule for the segment a -> b (fixed point), width 1.
+template <class Emit>
+void line_fragments(std::int32_t xa, std::int32_t ya, std::int32_t xb, std::int32_t yb,
+                    PixelRect clip, Emit&& emit);
+
+// 8-bit colour from a float in [0, 1] (clamped), nearest.
+inline std::uint8_t to_unorm8(float v) {
+  v = v < 0 ? 0 : (v > 1 ? 1 : v);
+  return static_cast<std::uint8_t>(v * 255.0f + 0.5f);
+}
+
+}  // namespace rastrum::render3d::detail
+
+#include "render3d/raster3d_inl_p.hpp"

@@ -1,0 +1,674 @@
+// The pipeline's exact rules against independent oracles: coverage against a per-pixel
+// edge test, lines against a segment / open-diamond intersection in 128-bit integers with
+// GL's perturbation made concrete, watertightness of closed meshes by winding counts,
+// clipping by the affine relations its output must keep, depth against a ray cast, and
+// the draw-level rules (provoking vertex, culling, depth functions, threads).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "rastrum/render3d/pipeline.hpp"
+#include "render3d/clip_p.hpp"
+#include "render3d/raster3d_p.hpp"
+#include "support/splitmix.hpp"
+
+namespace r3 = rastrum::render3d;
+namespace d = rastrum::render3d::detail;
+using rastrum::PixelRect;
+using rastrum::Rgba8;
+using rastrum::test_support::Rng;
+
+namespace {
+
+// Reference coverage: the exact edge function at the pixel centre, with the tie rule
+// written out from its definition (left edges run downward, bottom edges rightward).
+bool reference_inside(std::array<std::int64_t, 3> x, std::array<std::int64_t, 3> y, std::int64_t i,
+                      std::int64_t j) {
+  const std::int64_t area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+  if (area == 0) return false;
+  if (area < 0) {
+    std::swap(x[1], x[2]);
+    std::swap(y[1], y[2]);
+  }
+  const std::int64_t px = 256 * i + 128, py = 256 * j + 128;
+  for (int k = 0; k < 3; ++k) {
+    const std::int64_t dx = x[(k + 1) % 3] - x[k], dy = y[(k + 1) % 3] - y[k];
+    const std::int64_t e = dx * (py - y[k]) - dy * (px - x[k]);
+    if (e < 0) return false;
+    if (e == 0 && !(dy < 0 || (dy == 0 && dx > 0))) return false;
+  }
+  return true;
+}
+
+std::array<std::int32_t, 3> random_coords(Rng& rng, int lo, int hi, bool on_grid) {
+  std::array<std::int32_t, 3> c{};
+  for (auto& v : c) {
+    v = std::int32_t(lo + std::int64_t(rng.below(std::size_t(hi - lo))));
+    if (on_grid) v = v / 128 * 128;  // centres and edges on pixel centres: many ties
+  }
+  return c;
+}
+
+TEST(TriangleCoverage, MatchesPerPixelEdgeTestOnRandomTriangles) {
+  Rng rng{7};
+  const PixelRect clip{0, 0, 63, 63};
+  for (int t = 0; t < 6000; ++t) {
+    const bool grid = t % 2 == 0;
+    const int span = t % 3 == 0 ? 256 * 3 : 256 * 70;  // tiny boxes and big ones
+    const int base = int(rng.below(256 * 40)) - 256 * 5;
+    auto x = random_coords(rng, base, base + span, grid);
+    auto y = random_coords(rng, base, base + span, grid);
+    std::vector<std::uint8_t> got(64 * 64);
+    d::triangle_spans(x, y, clip, [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
+      for (std::int64_t i = i0; i <= i1; ++i)
+        got[std::size_t(j * 64 + i)]++;
+    });
+    for (int j = 0; j < 64; ++j) {
+      for (int i = 0; i < 64; ++i) {
+        const bool want = reference_inside({x[0], x[1], x[2]}, {y[0], y[1], y[2]}, i, j);
+        ASSERT_EQ(got[std::size_t(j * 64 + i)], want ? 1 : 0)
+            << "triangle " << t << " pixel " << i << "," << j;
+      }
+    }
+  }
+}
+
+TEST(TriangleCoverage, SharedEdgesAreDrawnExactlyOnce) {
+  // A jittered grid of points triangulated both ways: every pixel centre inside the outer
+  // square is covered exactly once, including centres on shared edges and vertices.
+  Rng rng{11};
+  for (int round = 0; round < 40; ++round) {
+    const int n = 6;
+    std::vector<std::int32_t> px((n + 1) * (n + 1)), py((n + 1) * (n + 1));
+    for (int r = 0; r <= n; ++r) {
+      for (int c = 0; c <= n; ++c) {
+        const bool border = r == 0 || c == 0 || r == n || c == n;
+        const int jitter = border ? 0 : int(rng.below(6 * 128)) - 3 * 128;
+        // Snap half the rounds to pixel centres to force ties.
+        int vx = c * 10 * 256 + (border ? 0 : jitter), vy = r * 10 * 256 + (border ? 0 : -jitter);
+        if (round % 2 == 0) {
+          vx = vx / 128 * 128;
+          vy = vy / 128 * 128;
+        }
+        px[std::size_t(r * (n + 1) + c)] = vx;
+        py[std::size_t(r * (n + 1) + c)] = vy;
+      }
+    }
+    std::vector<int> count(60 * 60);
+    auto tri = [&](int a, int b, int c) {
+      d::triangle_spans({px[std::size_t(a)], px[std::size_t(b)], px[std::size_t(c)]},
+                        {py[std::size_t(a)], py[std::size_t(b)], py[std::size_t(c)]},
+                        PixelRect{0, 0, 59, 59},
+                        [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
+                          for (std::int64_t i = i0; i <= i1; ++i)
+                            ++count[std::size_t(j * 60 + i)];
+                        });
+    };
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c < n; ++c) {
+        const int a = r * (n + 1) + c, b = a + 1, e = a + n + 1, f = e + 1;
+        if ((r + c + round) % 2 == 0) {
+          tri(a, b, f);
+          tri(a, f, e);
+        } else {
+          tri(a, b, e);
+          tri(b, f, e);
+        }
+      }
+    }
+    for (int k = 0; k < 60 * 60; ++k)
+      ASSERT_EQ(count[std::size_t(k)], 1) << "round " << round;
+  }
+}
+
+// ---- lines: the diamond-exit rule, oracle in 128-bit integers --------------------------
+
+__extension__ typedef __int128 i128;
+// Coordinates scaled by 2^40: one fixed-point unit is 2^40, the perturbation eps is 2^20
+// and eps^2 is 1, as GL's "perturb the end points by a tiny amount" asks.
+constexpr int kScale = 40;
+constexpr i128 kEps = i128(1) << 20;
+
+bool segment_meets_open_diamond(i128 ax, i128 ay, i128 bx, i128 by, i128 cx, i128 cy) {
+  const i128 r = i128(128) << kScale;
+  // Separating axes: the diamond's two edge normals and the segment's normal.
+  auto separated = [&](i128 nx, i128 ny) {
+    const i128 dc = nx * cx + ny * cy;
+    const i128 reach =
+        r * ((nx < 0 ? -nx : nx) > (ny < 0 ? -ny : ny) ? (nx < 0 ? -nx : nx) : (ny < 0 ? -ny : ny));
+    const i128 sa = nx * ax + ny * ay, sb = nx * bx + ny * by;
+    const i128 smin = sa < sb ? sa : sb, smax = sa < sb ? sb : sa;
+    return smax <= dc - reach || smin >= dc + reach;
+  };
+  if (separated(1, 1) || separated(1, -1)) return false;
+  const i128 nx = by - ay, ny = -(bx - ax);
+  // The diamond's extent along (nx, ny): r max(|nx|, |ny|) for the L1 ball.
+  const i128 dc = nx * cx + ny * cy;
+  const i128 anx = nx < 0 ? -nx : nx, any = ny < 0 ? -ny : ny;
+  const i128 reach = r * (anx > any ? anx : any);
+  const i128 s = nx * ax + ny * ay;  // the segment projects to one value
+  return !(s <= dc - reach || s >= dc + reach);
+}
+
+bool point_in_open_diamond(i128 px, i128 py, i128 cx, i128 cy) {
+  const i128 dx = px - cx, dy = py - cy;
+  return (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy) < (i128(128) << kScale);
+}
+
+TEST(LineRasterization, DiamondExitRuleMatchesExactOracle) {
+  Rng rng{5};
+  const PixelRect clip{0, 0, 31, 31};
+  for (int t = 0; t < 4000; ++t) {
+    const bool grid = t % 3 == 0;
+    auto coord = [&] {
+      std::int32_t v = std::int32_t(rng.below(256 * 32));
+      if (grid) v = v / 64 * 64;  // on centres, edges and diamond corners
+      return v;
+    };
+    const std::int32_t xa = coord(), ya = coord();
+    std::int32_t xb = coord(), yb = coord();
+    if (t % 5 == 0) yb = ya;                                            // horizontal
+    if (t % 7 == 0) xb = xa;                                            // vertical
+    if (t % 11 == 0) yb = std::clamp(ya + (xb - xa), 0, 256 * 32 - 1);  // diagonal
+    std::map<std::pair<std::int64_t, std::int64_t>, int> got;
+    d::line_fragments(xa, ya, xb, yb, clip, [&](std::int64_t i, std::int64_t j) { got[{i, j}]++; });
+    const i128 ax = (i128(xa) << kScale) + kEps, ay = (i128(ya) << kScale) + 1;
+    const i128 bx = (i128(xb) << kScale) + kEps, by = (i128(yb) << kScale) + 1;
+    for (int j = 0; j < 32; ++j) {
+      for (int i = 0; i < 32; ++i) {
+        const i128 cx = i128(256 * i + 128) << kScale, cy = i128(256 * j + 128) << kScale;
+        const bool want = (xa != xb || ya != yb) &&
+                          segment_meets_open_diamond(ax, ay, bx, by, cx, cy) &&
+                          !point_in_open_diamond(bx, by, cx, cy);
+        const auto it = got.find({i, j});
+        const int n = it == got.end() ? 0 : it->second;
+        ASSERT_EQ(n, want ? 1 : 0) << "segment " << t << " (" << xa << "," << ya << ")-(" << xb
+                                   << "," << yb << ") pixel " << i << "," << j;
+      }
+    }
+  }
+}
+
+TEST(LineRasterization, ConnectedStripDrawsSharedVerticesOnce) {
+  // Consecutive segments of a strip meet at a vertex; when it lies inside a pixel's
+  // diamond, the diamond-exit rule gives that pixel to the segment leaving it only.
+  Rng rng{9};
+  for (int t = 0; t < 500; ++t) {
+    std::array<std::int32_t, 3> x{}, y{};
+    for (int k = 0; k < 3; ++k) {
+      x[std::size_t(k)] = std::int32_t(rng.below(256 * 32));
+      y[std::size_t(k)] = std::int32_t(rng.below(256 * 32));
+    }
+    std::map<std::pair<std::int64_t, std::int64_t>, int> a, b;
+    const PixelRect clip{0, 0, 31, 31};
+    d::line_fragments(x[0], y[0], x[1], y[1], clip, [&](std::int64_t i, std::int64_t j) {
+      a[{i, j}]++;
+    });
+    d::line_fragments(x[1], y[1], x[2], y[2], clip, [&](std::int64_t i, std::int64_t j) {
+      b[{i, j}]++;
+    });
+    const std::pair<std::int64_t, std::int64_t> joint{x[1] / 256, y[1] / 256};
+    const std::int64_t ox = x[1] - (joint.first * 256 + 128),
+                       oy = y[1] - (joint.second * 256 + 128);
+    if (std::abs(ox) + std::abs(oy) >= 128) continue;  // the joint is in no diamond
+    EXPECT_EQ(a.count(joint), 0u) << t;                // the first segment ends there
+    const bool third_in_same =
+        std::abs(x[2] - (joint.first * 256 + 128)) + std::abs(y[2] - (joint.second * 256 + 128)) <
+        128;
+    EXPECT_EQ(b.count(joint), third_in_same ? 0u : 1u) << t;  // the second one leaves it
+  }
+}
+
+// ---- clipping --------------------------------------------------------------------------
+
+TEST(HomogeneousClipping, OutputKeepsAffineAttributesAndStaysInside) {
+  // Each vertex carries attributes that are fixed affine functions of its clip position;
+  // a correct clipper interpolates them at the same parameter, so the relation holds at
+  // every output vertex. Output vertices must also lie inside every plane and be convex
+  // combinations of the input (checked through the same relations).
+  Rng rng{3};
+  const int stride = 4 + 3 + 2;  // position, three attributes, two user distances
+  const int user_offset = 7;
+  double coef[3][5];
+  for (auto& row : coef)
+    for (double& c : row)
+      c = rng.uniform(-2, 2);
+  const double user[2][4] = {{0.3, -0.2, 0.1, 0.4}, {-0.5, 0.1, 0.2, 0.6}};
+  std::vector<float> out, scratch;
+  int crossed[12] = {};
+  for (int t = 0; t < 20000; ++t) {
+    float tri[3 * stride];
+    for (int k = 0; k < 3; ++k) {
+      float* v = tri + k * stride;
+      v[3] = float(t % 4 == 0 ? rng.uniform(-1, 3) : rng.uniform(0.2, 3));  // some behind
+      for (int c = 0; c < 3; ++c)
+        v[c] = float(rng.uniform(-2.5, 2.5) * std::abs(v[3]) + rng.uniform(-0.5, 0.5));
+      for (int a = 0; a < 3; ++a) {
+        v[4 + a] = float(coef[a][0] + coef[a][1] * v[0] + coef[a][2] * v[1] + coef[a][3] * v[2] +
+                         coef[a][4] * v[3]);
+      }
+      for (int u = 0; u < 2; ++u) {
+        v[user_offset + u] =
+            float(user[u][0] * v[0] + user[u][1] * v[1] + user[u][2] * v[2] + user[u][3] * v[3]);
+      }
+    }
+    const d::PlaneMask planes = 0xFFu;  // six frustum planes and two user planes
+    d::PlaneMask any = 0;
+    for (int k = 0; k < 3; ++k)
+      any |= d::outcode(tri + k * stride, planes, user_offset);
+    for (int p = 0; p < 12; ++p)
+      crossed[p] += (any >> p) & 1;
+    const int n = d::clip_polygon(tri, 3, stride, any, user_offset, out, scratch);
+    ASSERT_LE(n, 3 + 8);
+    for (int k = 0; k < n; ++k) {
+      const float* v = &out[std::size_t(k) * stride];
+      for (int p = 0; p < 8; ++p) {
+        if (!(any >> p & 1)) continue;
+        const float dist = d::plane_distance(v, p, user_offset);
+        const float scale =
+            1e-5f * (1 + std::abs(v[3]) + std::abs(v[0]) + std::abs(v[1]) + std::abs(v[2]));
+        ASSERT_GE(dist, -scale) << "triangle " << t << " plane " << p;
+      }
+      for (int a = 0; a < 3; ++a) {
+        const double want = coef[a][0] + coef[a][1] * v[0] + coef[a][2] * v[1] + coef[a][3] * v[2] +
+                            coef[a][4] * v[3];
+        ASSERT_NEAR(v[4 + a], want, 1e-4 * (1 + std::abs(want) + std::abs(v[3]) * 4))
+            << "triangle " << t << " attribute " << a;
+      }
+    }
+  }
+  for (int p = 0; p < 8; ++p)
+    EXPECT_GT(crossed[p], 100) << "plane " << p << " rarely crossed";
+}
+
+TEST(HomogeneousClipping, AreaOfClippedTrianglesMatchesAnalyticWindow) {
+  // With w = 1 the view volume's x and y planes cut the triangle to the square [-1, 1]^2:
+  // the clipped area equals the area of the triangle inside the square, computed here by
+  // exact integration over a fine grid of the half-plane tests... in closed form by
+  // clipping a polygon in 2D with the classic four half-planes in double.
+  Rng rng{17};
+  std::vector<float> out, scratch;
+  for (int t = 0; t < 5000; ++t) {
+    float tri[12];
+    std::vector<std::array<double, 2>> poly;
+    for (int k = 0; k < 3; ++k) {
+      tri[k * 4 + 0] = float(rng.uniform(-3, 3));
+      tri[k * 4 + 1] = float(rng.uniform(-3, 3));
+      tri[k * 4 + 2] = 0;
+      tri[k * 4 + 3] = 1;
+      poly.push_back({tri[k * 4 + 0], tri[k * 4 + 1]});
+    }
+    // Oracle: 2D Sutherland-Hodgman in double against x >= -1, x <= 1, y >= -1, y <= 1.
+    for (int p = 0; p < 4; ++p) {
+      std::vector<std::array<double, 2>> next;
+      auto dist = [&](const std::array<double, 2>& q) {
+        const double c = q[std::size_t(p / 2)];
+        return p % 2 == 0 ? c + 1 : 1 - c;
+      };
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const auto& a = poly[i];
+        const auto& b = poly[(i + 1) % poly.size()];
+        const double da = dist(a), db = dist(b);
+        if (da >= 0) next.push_back(a);
+        if ((da >= 0) != (db >= 0)) {
+          const double s = da / (da - db);
+          next.push_back({a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])});
+        }
+      }
+      poly = next;
+    }
+    auto area = [](auto get, int n) {
+      double s = 0;
+      for (int i = 0; i < n; ++i) {
+        const auto [x0, y0] = get(i);
+        const auto [x1, y1] = get((i + 1) % n);
+        s += x0 * y1 - x1 * y0;
+      }
+      return s / 2;
+    };
+    const double want =
+        poly.size() < 3 ? 0.0 : area([&](int i) { return poly[std::size_t(i)]; }, int(poly.size()));
+    const int n = d::clip_polygon(tri, 3, 4, 0x3Fu, 4, out, scratch);
+    const double got = n < 3 ? 0.0
+                             : area(
+                                   [&](int i) {
+                                     return std::array<double, 2>{out[std::size_t(i) * 4],
+                                                                  out[std::size_t(i) * 4 + 1]};
+                                   },
+                                   n);
+    ASSERT_NEAR(got, want, 1e-4) << t;
+  }
+}
+
+// ---- the renderer ----------------------------------------------------------------------
+
+struct Soup {
+  std::vector<float> positions;  // x y z w clip coordinates (identity matrices)
+  std::vector<std::uint8_t> colors;
+};
+
+r3::RenderState window_state(int w, int h) {
+  r3::RenderState s;
+  s.set_viewport_to(w, h);
+  // Window coordinates directly: glOrtho(0, w, 0, h, -1, 1).
+  s.projection = r3::gl_ortho(0, w, 0, h, -1, 1).value();
+  return s;
+}
+
+TEST(Renderer, FullScreenQuadCoversEveryPixelOnce) {
+  auto fb = r3::Framebuffer::create(130, 70).value();
+  r3::Renderer renderer(2);
+  r3::RenderState s = window_state(130, 70);
+  s.shade_model = r3::ShadeModel::flat;
+  const float pos[] = {0, 0, 130, 0, 130, 70, 0, 70};
+  r3::VertexArrays a;
+  a.count = 4;
+  a.positions = {pos, 2, 0};
+  ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::quads, 0, 4, {}}).ok());
+  EXPECT_EQ(renderer.last_stats().fragments, 130u * 70u);
+  for (Rgba8 p : fb.color().pixels())
+    ASSERT_EQ(p, (Rgba8{255, 255, 255, 255}));
+}
+
+TEST(Renderer, ProvokingVertexIsLastForTrianglesAndFirstForPolygons) {
+  auto fb = r3::Framebuffer::create(32, 32).value();
+  r3::Renderer renderer(1);
+  r3::RenderState s = window_state(32, 32);
+  s.shade_model = r3::ShadeModel::flat;
+  const float pos[] = {2, 2, 30, 2, 30, 30, 2, 30};
+  const std::uint8_t col[] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 9, 9, 9, 255};
+  r3::VertexArrays a;
+  a.count = 4;
+  a.positions = {pos, 2, 0};
+  a.colors8 = {col, 4, 0};
+  const std::uint32_t tri[] = {0, 1, 2};
+  ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, 3, tri}).ok());
+  EXPECT_EQ(fb.color().at(25, 10), (Rgba8{0, 0, 255, 255}));
+  fb.clear_color({0, 0, 0, 0});
+  ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::polygon, 0, 4, {}}).ok());
+  EXPECT_EQ(fb.color().at(16, 16), (Rgba8{255, 0, 0, 255}));
+  fb.clear_color({0, 0, 0, 0});
+  ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::quads, 0, 4, {}}).ok());
+  EXPECT_EQ(fb.color().at(16, 16), (Rgba8{9, 9, 9, 255}));
+}
+
+TEST(Renderer, CullingByWindowSignedArea) {
+  auto fb = r3::Framebuffer::create(16, 16).value();
+  r3::Renderer renderer(1);
+  r3::RenderState s = window_state(16, 16);
+  s.cull = true;
+  const float ccw[] = {1, 1, 15, 1, 8, 15};
+  const float cw[] = {1, 1, 8, 15, 15, 1};
+  r3::VertexArrays a;
+  a.count = 3;
+  for (r3::FrontFace ff : {r3::FrontFace::ccw, r3::FrontFace::cw}) {
+    for (r3::Faces cull : {r3::Faces::back, r3::Faces::front, r3::Faces::front_and_back}) {
+      s.front_face = ff;
+      s.cull_faces = cull;
+      for (const float* p : {ccw, cw}) {
+        a.positions = {p, 2, 0};
+        ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, 3, {}}).ok());
+        const bool front = (p == ccw) == (ff == r3::FrontFace::ccw);
+        const bool culled = cull == r3::Faces::front_and_back ||
+                            (cull == r3::Faces::back && !front) ||
+                            (cull == r3::Faces::front && front);
+        EXPECT_EQ(renderer.last_stats().culled, culled ? 1u : 0u);
+        EXPECT_EQ(renderer.last_stats().fragments > 0, !culled);
+      }
+    }
+  }
+}
+
+// Random triangles in clip space with random depths; each its own colour.
+Soup random_soup(Rng& rng, int n) {
+  Soup s;
+  for (int t = 0; t < n; ++t) {
+    const double cx = rng.uniform(-0.5, 0.5), cy = rng.uniform(-0.5, 0.5),
+                 cz = rng.uniform(-0.6, 0.6);
+    for (int k = 0; k < 3; ++k) {
+      s.positions.push_back(float(cx + rng.uniform(-0.5, 0.5)));
+      s.positions.push_back(float(cy + rng.uniform(-0.5, 0.5)));
+      s.positions.push_back(float(cz + rng.uniform(-0.3, 0.3)));
+      s.positions.push_back(1);
+    }
+    const std::uint32_t id = std::uint32_t(t + 1);
+    for (int k = 0; k < 3; ++k) {
+      s.colors.push_back(std::uint8_t(id & 255));
+      s.colors.push_back(std::uint8_t(id >> 8 & 255));
+      s.colors.push_back(0);
+      s.colors.push_back(255);
+    }
+  }
+  return s;
+}
+
+TEST(Renderer, DepthTestMatchesRayCast) {
+  // Every pixel shows the nearest triangle whose exact coverage holds the pixel centre
+  // (ray cast per pixel over all triangles in double precision); pixels where two
+  // candidates' depths are within the depth buffer's rounding are ambiguous and skipped.
+  Rng rng{21};
+  const int w = 96, h = 80;
+  int compared = 0, ambiguous = 0;
+  for (int round = 0; round < 8; ++round) {
+    Soup soup = random_soup(rng, 60);
+    auto fb = r3::Framebuffer::create(w, h).value();
+    fb.clear_color({0, 0, 0, 0});
+    fb.clear_depth(1.0);
+    r3::RenderState s;
+    s.set_viewport_to(w, h);
+    s.shade_model = r3::ShadeModel::flat;
+    s.depth_test = true;
+    r3::VertexArrays a;
+    a.count = soup.positions.size() / 4;
+    a.positions = {soup.positions.data(), 4, 0};
+    a.colors8 = {soup.colors.data(), 4, 0};
+    r3::Renderer renderer(2);
+    ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, a.count, {}}).ok());
+    for (int j = 0; j < h; ++j) {
+      for (int i = 0; i < w; ++i) {
+        double best = 2, second = 2;
+        int best_id = 0;
+        for (std::size_t t = 0; t < a.count / 3; ++t) {
+          std::array<std::int64_t, 3> fx{}, fy{};
+          double zx[3], zy[3], zz[3];
+          for (int k = 0; k < 3; ++k) {
+            const float* p = &soup.positions[(3 * t + std::size_t(k)) * 4];
+            zx[k] = (double(p[0]) + 1) * w / 2;
+            zy[k] = (double(p[1]) + 1) * h / 2;
+            zz[k] = (double(p[2]) + 1) / 2;
+            fx[std::size_t(k)] = std::llround(zx[k] * 256);
+            fy[std::size_t(k)] = std::llround(zy[k] * 256);
+          }
+          if (!reference_inside(fx, fy, i, j)) continue;
+          // Depth at the centre by barycentric coordinates in double.
+          const double px = i + 0.5, py = j + 0.5;
+          const double det = (zx[1] - zx[0]) * (zy[2] - zy[0]) - (zx[2] - zx[0]) * (zy[1] - zy[0]);
+          const double b1 = ((px - zx[0]) * (zy[2] - zy[0]) - (zx[2] - zx[0]) * (py - zy[0])) / det;
+          const double b2 = ((zx[1] - zx[0]) * (py - zy[0]) - (px - zx[0]) * (zy[1] - zy[0])) / det;
+          const double z = zz[0] + b1 * (zz[1] - zz[0]) + b2 * (zz[2] - zz[0]);
+          if (z < best) {
+            second = best;
+            best = z;
+            best_id = int(t + 1);
+          } else if (z < second) {
+            second = z;
+          }
+        }
+        const Rgba8 p = fb.color().at(i, j);
+        const int got = p.a == 0 ? 0 : p.r | p.g << 8;
+        if (second < 1.5 && second - best < 1e-5) {
+          ++ambiguous;
+          continue;
+        }
+        ++compared;
+        ASSERT_EQ(got, best_id) << "pixel " << i << "," << j << " round " << round;
+      }
+    }
+  }
+  EXPECT_GT(compared, 50000);
+  EXPECT_LT(ambiguous, compared / 50);
+}
+
+TEST(Renderer, EveryDepthFunctionAgainstAClearedBuffer) {
+  using r3::CompareFunc;
+  const std::pair<CompareFunc, bool> cases[] = {
+      {CompareFunc::never, false},  {CompareFunc::less, true},     {CompareFunc::equal, false},
+      {CompareFunc::lequal, true},  {CompareFunc::greater, false}, {CompareFunc::notequal, true},
+      {CompareFunc::gequal, false}, {CompareFunc::always, true}};
+  for (auto [func, passes] : cases) {
+    auto fb = r3::Framebuffer::create(8, 8).value();
+    fb.clear_color({0, 0, 0, 0});
+    fb.clear_depth(0.75);
+    r3::Renderer renderer(1);
+    r3::RenderState s = window_state(8, 8);
+    s.depth_test = true;
+    s.depth_func = func;
+    s.projection = rastrum::Mat4::identity();
+    const float pos[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};  // window z = 0.5
+    r3::VertexArrays a;
+    a.count = 4;
+    a.positions = {pos, 3, 0};
+    ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::quads, 0, 4, {}}).ok());
+    EXPECT_EQ(renderer.last_stats().fragments, passes ? 64u : 0u);
+    EXPECT_EQ(fb.depth_at(3, 3),
+              passes ? std::uint32_t(std::lround(0.5 * r3::Framebuffer::kDepthMax))
+                     : std::uint32_t(std::lround(0.75 * r3::Framebuffer::kDepthMax)));
+  }
+}
+
+TEST(Renderer, SameBytesForAnyThreadCount) {
+  Rng rng{33};
+  Soup soup = random_soup(rng, 3000);
+  std::vector<rastrum::Image> images;
+  for (int threads : {1, 2, 3}) {
+    auto fb = r3::Framebuffer::create(300, 200).value();
+    fb.clear_depth(1.0);
+    r3::RenderState s;
+    s.set_viewport_to(300, 200);
+    s.depth_test = true;
+    r3::VertexArrays a;
+    a.count = soup.positions.size() / 4;
+    a.positions = {soup.positions.data(), 4, 0};
+    a.colors8 = {soup.colors.data(), 4, 0};
+    r3::Renderer renderer(threads);
+    ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, a.count, {}}).ok());
+    images.push_back(fb.color());
+  }
+  EXPECT_EQ(images[0], images[1]);
+  EXPECT_EQ(images[0], images[2]);
+}
+
+TEST(Renderer, IndexedDrawTransformsSharedVerticesOnce) {
+  // A grid of (n + 1)^2 vertices and 2 n^2 triangles.
+  const int n = 50;
+  std::vector<float> pos;
+  for (int r = 0; r <= n; ++r) {
+    for (int c = 0; c <= n; ++c) {
+      pos.push_back(float(c) / n * 2 - 1);
+      pos.push_back(float(r) / n * 2 - 1);
+    }
+  }
+  std::vector<std::uint32_t> idx;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const std::uint32_t a = std::uint32_t(r * (n + 1) + c), b = a + 1, e = a + n + 1, f = e + 1;
+      idx.insert(idx.end(), {a, b, f, a, f, e});
+    }
+  }
+  auto fb = r3::Framebuffer::create(100, 100).value();
+  r3::Renderer renderer(2);
+  r3::RenderState s;
+  s.set_viewport_to(100, 100);
+  r3::VertexArrays a;
+  a.count = pos.size() / 2;
+  a.positions = {pos.data(), 2, 0};
+  ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, idx.size(), idx}).ok());
+  EXPECT_EQ(renderer.last_stats().vertices_transformed, std::uint64_t((n + 1) * (n + 1)));
+  EXPECT_EQ(renderer.last_stats().fragments, 100u * 100u);  // watertight grid
+}
+
+TEST(Renderer, UserClipPlaneKeepsOneHalf) {
+  auto fb = r3::Framebuffer::create(40, 40).value();
+  r3::Renderer renderer(1);
+  r3::RenderState s;
+  s.set_viewport_to(40, 40);
+  ASSERT_TRUE(r3::set_clip_plane(s, 0, {1, 0, 0, 0}, rastrum::Mat4::identity()).ok());  // x >= 0
+  const float pos[] = {-1, -1, 1, -1, 1, 1, -1, 1};
+  r3::VertexArrays a;
+  a.count = 4;
+  a.positions = {pos, 2, 0};
+  ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::quads, 0, 4, {}}).ok());
+  EXPECT_EQ(renderer.last_stats().fragments, 20u * 40u);
+  EXPECT_EQ(fb.color().at(19, 5).a, 0);
+  EXPECT_EQ(fb.color().at(20, 5), (Rgba8{255, 255, 255, 255}));
+}
+
+TEST(Renderer, GeometryBehindTheEyeIsClippedAway) {
+  // A perspective projection and a triangle reaching behind the eye: only the part in
+  // front of the near plane is drawn, and nothing wraps around.
+  auto fb = r3::Framebuffer::create(64, 64).value();
+  fb.clear_color({0, 0, 0, 0});
+  r3::Renderer renderer(1);
+  r3::RenderState s;
+  s.set_viewport_to(64, 64);
+  s.projection = r3::glu_perspective(90, 1, 0.5, 10).value();
+  const float pos[] = {-1, -1, -2, 1, -1, -2, 0, -1, 5};  // the last vertex is behind
+  r3::VertexArrays a;
+  a.count = 3;
+  a.positions = {pos, 3, 0};
+  ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, 3, {}}).ok());
+  EXPECT_EQ(renderer.last_stats().clipped, 1u);
+  // The floor triangle is below the horizon: nothing in the upper half.
+  for (int j = 33; j < 64; ++j)
+    for (int i = 0; i < 64; ++i)
+      ASSERT_EQ(fb.color().at(i, j).a, 0) << i << "," << j;
+  EXPECT_GT(renderer.last_stats().fragments, 100u);
+}
+
+TEST(Renderer, PointsAreSquaresCentredAsGlSays) {
+  auto fb = r3::Framebuffer::create(16, 16).value();
+  r3::Renderer renderer(1);
+  r3::RenderState s = window_state(16, 16);
+  const float pos[] = {5.3f, 5.8f};
+  r3::VertexArrays a;
+  a.count = 1;
+  a.positions = {pos, 2, 0};
+  for (int size : {1, 2, 3, 4}) {
+    fb.clear_color({0, 0, 0, 0});
+    s.point_size = size;
+    ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::points, 0, 1, {}}).ok());
+    EXPECT_EQ(renderer.last_stats().fragments, std::uint64_t(size * size));
+    // Odd sizes centre on pixel (5, 5); even ones on the corner (5, 6).
+    const int i0 = size % 2 ? 5 - (size - 1) / 2 : 5 - size / 2;
+    const int j0 = size % 2 ? 5 - (size - 1) / 2 : 6 - size / 2;
+    EXPECT_EQ(fb.color().at(i0, j0).a, 255) << size;
+    EXPECT_EQ(fb.color().at(i0 + size - 1, j0 + size - 1).a, 255) << size;
+  }
+}
+
+TEST(Renderer, BadInputIsAnErrorNotACrash) {
+  auto fb = r3::Framebuffer::create(8, 8).value();
+  r3::Renderer renderer(1);
+  r3::RenderState s;
+  const float pos[] = {0, 0, 1, 0, 1, 1};
+  r3::VertexArrays a;
+  a.count = 3;
+  a.positions = {pos, 2, 0};
+  EXPECT_FALSE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, 3, {}}).ok());  // viewport
+  s.set_viewport_to(8, 8);
+  const std::uint32_t bad[] = {0, 1, 3};
+  EXPECT_FALSE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, 3, bad}).ok());
+  EXPECT_FALSE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 1, 3, {}}).ok());
+  r3::VertexArrays none;
+  none.count = 3;
+  EXPECT_FALSE(renderer.draw(fb, s, none, {r3::Primitive::triangles, 0, 3, {}}).ok());
+  s.modelview.m[0][0] = std::nan("");
+  EXPECT_FALSE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, 3, {}}).ok());
+  EXPECT_FALSE(r3::Framebuffer::create(1000000, 1000000).ok());
+}
+
+}  // namespace
