@@ -38,6 +38,7 @@ find_package(Threads REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(tinyobjloader REQUIRED)
 
 # Module libraries, in dependency order (docs/architecture.md draws the same graph).
 add_subdirectory(src/core)

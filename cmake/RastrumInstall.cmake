@@ -24,7 +24,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rastrumConfig.cmake
 # pkg-config: libraries in link order (dependants before dependencies).
 set(RASTRUM_PC_LIBS "-lrastrum_scene -lrastrum_fractal -lrastrum_geometry -lrastrum_plot -lrastrum_raster -lrastrum_halftone -lrastrum_color -lrastrum_io -lrastrum_render3d -lrastrum_core")
 if(NOT BUILD_SHARED_LIBS)
-  set(RASTRUM_PC_PRIVATE_LIBS "-lgmp -pthread")
+  set(RASTRUM_PC_PRIVATE_LIBS "-ltinyobjloader -lgmp -pthread")
   set(RASTRUM_PC_PRIVATE_REQUIRES "spng zlib")
 endif()
 # Relocatable: the prefix is found from the .pc file's own place, so an installation

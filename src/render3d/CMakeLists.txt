@@ -6,4 +6,9 @@ rastrum_module(render3d
     clip.cpp
     raster3d.cpp
     worker_pool.cpp
-  DEPS rastrum_core Threads::Threads)
+    mesh.cpp
+    shapes.cpp
+    teapot.cpp
+    obj.cpp
+  DEPS rastrum_core Threads::Threads
+  PRIVATE_DEPS tinyobjloader::tinyobjloader)

@@ -1,4 +1,7 @@
 rastrum_test(render3d_tests SOURCES transform3d_test.cpp LIBS rastrum::render3d gmpxx gmp)
+rastrum_test(render3d_mesh_tests SOURCES mesh_test.cpp LIBS rastrum::render3d)
+target_compile_definitions(render3d_mesh_tests
+  PRIVATE RASTRUM_MESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 rastrum_test(render3d_pipeline_tests SOURCES pipeline_test.cpp LIBS rastrum::render3d)
 # Against Mesa: the Mesa side needs render3d's lighting (RenderState's defaults), the
 # comparisons its pipeline (see tests/support/CMakeLists.txt).
