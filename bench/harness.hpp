@@ -58,6 +58,11 @@ struct Case {
 // Registers a drawing of `workload` (which must outlive the run) by `library`.
 void add_case(const Workload& workload, std::string library,
               std::function<std::unique_ptr<Drawing>()> make);
+// An extra counter (value 1) of drawings that a child process renders: the time spent
+// there is not this process's CPU time, so the busy-machine warning leaves them out.
+inline constexpr const char* kCpuInChildCounter = "cpu_in_child";
+// True under --smoke: workloads may register smaller inputs to stay fast.
+bool smoke_mode();
 // A line for the output about an anchor that the build has or lacks.
 void note_anchor(std::string line);
 
@@ -70,5 +75,9 @@ void register_clip_polygon_cases();
 void register_color_cases();
 void register_dither_cases();
 void register_fractal_cases();
+void register_render3d_cases();
+// When this process was started as a child of the benchmark (`--mesa-child ...`, by
+// bench_render3d.cpp), serves the parent and returns the exit status; else returns -1.
+int run_as_child(int argc, char** argv);
 
 }  // namespace rastrum_bench

@@ -85,6 +85,8 @@ class CollectingReporter : public benchmark::ConsoleReporter {
       for (const auto& [name, counter] : r.counters)
         out.counters[name] = counter.value;
       out.real_over_cpu = r.GetAdjustedRealTime() / r.GetAdjustedCPUTime();
+      // A drawing done by a child process leaves this one idle: no sign of a busy machine.
+      if (out.counters.count(kCpuInChildCounter)) out.real_over_cpu = 1;
     }
   }
   struct Result {
@@ -208,6 +210,10 @@ void print_ratio_table(const CollectingReporter& rep) {
 
 }  // namespace
 
+bool smoke_mode() {
+  return g_smoke;
+}
+
 void add_case(const Workload& workload, std::string library,
               std::function<std::unique_ptr<Drawing>()> make) {
   auto c = std::make_unique<Case>();
@@ -225,6 +231,8 @@ void note_anchor(std::string line) {
 
 int main(int argc, char** argv) {
   using namespace rastrum_bench;
+  // A child process that holds one Mesa configuration serves its parent, nothing else.
+  if (const int status = run_as_child(argc, argv); status >= 0) return status;
   for (int i = 1; i < argc; ++i)
     g_smoke |= std::strcmp(argv[i], "--smoke") == 0;
   if (const char* env = std::getenv("RASTRUM_BENCH_SMOKE");
@@ -262,6 +270,7 @@ int main(int argc, char** argv) {
   register_color_cases();
   register_dither_cases();
   register_fractal_cases();
+  register_render3d_cases();
   std::printf(
       "rastrum_bench%s: workloads W1, W2, W4, W5 generated and checked "
       "(W4 shoelace area %.2f px^2)\n",

@@ -11,9 +11,8 @@
 // the library it drives (rastrum samples pixel (i, j) at the integer point (i, j), so it
 // gets x - 0.5; OpenCV likewise; cairo takes them as they are).
 //
-// Implemented: W1, W2, W4, W5, W6, W7 (W8 is generated in bench_clip_polygon.cpp). W3 is to
-// be added here, in the same style (one generator function per workload, its own Rng,
-// draws in the written order).
+// Implemented: W1 to W7 (W8 is generated in bench_clip_polygon.cpp), one generator function
+// per workload, each with its own Rng, drawing in the written order.
 #pragma once
 
 #include <array>
@@ -136,6 +135,50 @@ inline std::vector<Triangle> w2_triangles() {
     out.push_back(tri);
   }
   return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// W3: an indexed UV sphere of radius 1, 1000 slices x 501 stacks, lit by GL 1.x fixed
+// function (the state is in bench_render3d.cpp). No random numbers. Vertex (i, j), i =
+// 0..501, j = 0..1000 (the seam column twice), at index i * 1001 + j; position = normal =
+// (sin phi cos theta, cos phi, sin phi sin theta), phi = pi i / 501, theta = 2 pi j / 1000.
+// Quad (i, j) gives (a, b, d) when i > 0 and (d, b, c) when i < 500, with a = (i, j),
+// b = (i + 1, j), c = (i + 1, j + 1), d = (i, j + 1): no triangle degenerates at a pole.
+inline constexpr int kW3Slices = 1000;
+inline constexpr int kW3Stacks = 501;
+inline constexpr std::size_t kW3Vertices = std::size_t(kW3Stacks + 1) * (kW3Slices + 1);
+inline constexpr std::size_t kW3Triangles = 1'000'000;
+
+struct IndexedMesh {
+  std::vector<float> positions;  // x y z per vertex; the normals are the same numbers
+  std::vector<std::uint32_t> indices;
+};
+
+// The definition's sphere; other sizes (the smoke test's) follow the same rule.
+inline IndexedMesh w3_sphere(int slices = kW3Slices, int stacks = kW3Stacks) {
+  IndexedMesh m;
+  m.positions.reserve(3 * std::size_t(stacks + 1) * std::size_t(slices + 1));
+  for (int i = 0; i <= stacks; ++i) {
+    const double phi = kPi * i / stacks;
+    for (int j = 0; j <= slices; ++j) {
+      const double theta = 2 * kPi * j / slices;
+      m.positions.push_back(static_cast<float>(std::sin(phi) * std::cos(theta)));
+      m.positions.push_back(static_cast<float>(std::cos(phi)));
+      m.positions.push_back(static_cast<float>(std::sin(phi) * std::sin(theta)));
+    }
+  }
+  const auto at = [slices](int i, int j) {
+    return static_cast<std::uint32_t>(i * (slices + 1) + j);
+  };
+  m.indices.reserve(6 * std::size_t(slices) * std::size_t(stacks - 1));
+  for (int i = 0; i < stacks; ++i) {
+    for (int j = 0; j < slices; ++j) {
+      const std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      if (i > 0) m.indices.insert(m.indices.end(), {a, b, d});
+      if (i < stacks - 1) m.indices.insert(m.indices.end(), {d, b, c});
+    }
+  }
+  return m;
 }
 
 // ---------------------------------------------------------------------------------------
