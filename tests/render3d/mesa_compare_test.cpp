@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -544,7 +545,8 @@ Framebuffer make_framebuffer(int w, int h) {
 }
 
 // (a) Unlit triangles, flat and smooth, corners at random multiples of 1/256 pixel (which
-// both rasterizers hold exactly): identical pixel sets, colours within 1 level.
+// both rasterizers hold exactly), 400 to a draw call and overlapping: identical pixel
+// sets, colours within 1 level.
 void compare_random_triangles(ShadeModel shading, std::uint64_t seed) {
   const int side = 256;
   test_support::Rng rng{seed};
@@ -553,8 +555,9 @@ void compare_random_triangles(ShadeModel shading, std::uint64_t seed) {
   std::vector<std::uint8_t> rgba;
   for (int t = 0; t < n; ++t) {
     const double cx = rng.uniform(8, side - 8), cy = rng.uniform(8, side - 8);
+    const double reach = rng.uniform(0.5, 24);  // from sub-pixel slivers to large ones
     for (int k = 0; k < 3; ++k) {
-      const double x = cx + rng.uniform(-12, 12), y = cy + rng.uniform(-12, 12);
+      const double x = cx + rng.uniform(-reach, reach), y = cy + rng.uniform(-reach, reach);
       xy.push_back(float(std::floor(std::clamp(x, 0.0, double(side)) * 256) / 256));
       xy.push_back(float(std::floor(std::clamp(y, 0.0, double(side)) * 256) / 256));
       for (int c = 0; c < 3; ++c)
@@ -574,42 +577,55 @@ void compare_random_triangles(ShadeModel shading, std::uint64_t seed) {
   auto gl = MesaRenderer::create(side, side);
   ASSERT_TRUE(gl.ok());
   gl->clear(kBackground);
+  ASSERT_TRUE(gl->draw(s, a, call).ok());
   Framebuffer fb = make_framebuffer(side, side);
   fb.clear_color(kBackground);
-  Renderer renderer(1);
-  // One triangle at a time, so that each comparison isolates overlaps too.
-  for (int t = 0; t < n; ++t) {
-    call.first = std::size_t(3 * t);
-    call.count = 3;
-    ASSERT_TRUE(gl->draw(s, a, call).ok());
-    ASSERT_TRUE(renderer.draw(fb, s, a, call).ok());
-  }
-  const Image mesa = gl->read_color();
-  const Comparison c = compare_images(mesa, fb.color());
-  const std::string name = shading == ShadeModel::flat ? "flat" : "smooth";
+  Renderer renderer(2);
+  ASSERT_TRUE(renderer.draw(fb, s, a, call).ok());
+  const Comparison c = compare_images(gl->read_color(), fb.color());
+  const std::string name =
+      std::string(shading == ShadeModel::flat ? "flat" : "smooth") + "_seed" + std::to_string(seed);
   c.record(name);
-  std::printf("rastrum vs llvmpipe, %s triangles: %s\n", name.c_str(), c.histogram().c_str());
-  EXPECT_EQ(c.coverage_mismatch, 0u) << c.histogram();
-  EXPECT_EQ(c.two + c.more, 0u) << c.histogram();
+  EXPECT_EQ(c.coverage_mismatch, 0u) << name << ": " << c.histogram();
+  EXPECT_EQ(c.two + c.more, 0u) << name << ": " << c.histogram();
+  if (seed == 1) {
+    std::printf("rastrum vs llvmpipe, %s triangles: %s\n", name.c_str(), c.histogram().c_str());
+  }
 }
 
 TEST(RastrumVsMesa, FlatTrianglesCoverTheSamePixels) {
-  compare_random_triangles(ShadeModel::flat, 11);
+  for (std::uint64_t seed = 1; seed <= 8; ++seed)
+    compare_random_triangles(ShadeModel::flat, seed);
 }
 
 TEST(RastrumVsMesa, SmoothTrianglesCoverTheSamePixelsWithinOneLevel) {
-  compare_random_triangles(ShadeModel::smooth, 12);
+  for (std::uint64_t seed = 1; seed <= 8; ++seed)
+    compare_random_triangles(ShadeModel::smooth, seed);
+}
+
+// Largest depth difference (24-bit units) over the pixels that are off every edge.
+template <class EdgeTest>
+std::uint32_t largest_depth_difference(const std::vector<std::uint32_t>& mesa,
+                                       std::span<const std::uint32_t> mine, int w, int h,
+                                       EdgeTest edge) {
+  std::uint32_t worst = 0;
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      if (edge(i, j)) continue;
+      const std::size_t k = std::size_t(j) * std::size_t(w) + std::size_t(i);
+      worst = std::max(worst, mesa[k] > mine[k] ? mesa[k] - mine[k] : mine[k] - mesa[k]);
+    }
+  }
+  return worst;
 }
 
 // (b) The lit scene: all but a handful of pixels (0.1% of those covered, edges aside)
-// within 1 level of llvmpipe.
+// within 1 level of llvmpipe, for one and two threads; depths within 2^-14 of the range.
 TEST(RastrumVsMesa, LitSceneWithinOneLevelOfLlvmpipe) {
   auto mesa = render_lit_scene_with_mesa();
   ASSERT_TRUE(mesa.ok()) << mesa.error().message;
   LitScene scene;
   Framebuffer fb = make_framebuffer(kLitSide, kLitSide);
-  fb.clear_color(kBackground);
-  fb.clear_depth(1.0);
   for (int threads : {1, 2}) {
     Renderer renderer(threads);
     fb.clear_color(kBackground);
@@ -617,14 +633,80 @@ TEST(RastrumVsMesa, LitSceneWithinOneLevelOfLlvmpipe) {
     ASSERT_TRUE(
         renderer.draw(fb, scene.sphere_state, scene.sphere.view(), scene.sphere.call()).ok());
     ASSERT_TRUE(renderer.draw(fb, scene.ring_state, scene.ring.view(), scene.ring.call()).ok());
-    const Comparison c =
-        compare_images(mesa->color, fb.color(), depth_edges(mesa->color, mesa->depth));
-    c.record("lit_t" + std::to_string(threads));
-    std::printf("rastrum (%d thread(s)) vs llvmpipe, lit scene: %s\n", threads,
-                c.histogram().c_str());
+    const auto edges = depth_edges(mesa->color, mesa->depth);
+    const Comparison c = compare_images(mesa->color, fb.color(), edges);
+    const std::string name = "lit_t" + std::to_string(threads);
+    c.record(name);
+    const std::uint32_t depth_diff =
+        largest_depth_difference(mesa->depth, fb.depth(), kLitSide, kLitSide, edges);
+    RecordProperty(name + "_largest_depth_difference", std::to_string(depth_diff));
+    std::printf("rastrum (%d thread(s)) vs llvmpipe, lit scene: %s; depth differs by <= %u\n",
+                threads, c.histogram().c_str(), depth_diff);
     EXPECT_GT(c.covered, 20000u) << c.histogram();
     EXPECT_LE(double(c.more_off_edges), 0.001 * double(c.covered)) << c.histogram();
+    // llvmpipe interpolates depth in single precision: some hundreds of units of 2^24.
+    EXPECT_LE(depth_diff, 1024u);
   }
+}
+
+// More of the state: per-vertex float colours through colour material (ambient and
+// diffuse, front only), GL_NORMALIZE under a non-uniform scale, flat shading of lit
+// vertices (the provoking vertex's colour), clockwise front faces with front faces
+// culled, two user clip planes, an attenuated local light with a local viewer.
+TEST(RastrumVsMesa, ColourMaterialFlatShadingAndCullingAgreeWithLlvmpipe) {
+  MeshArrays ring = torus(0.45, 1.3, 32, 48);
+  std::vector<float> colors;
+  for (std::size_t v = 0; v < ring.positions.size() / 3; ++v) {
+    const float x = ring.positions[3 * v], y = ring.positions[3 * v + 1];
+    colors.insert(colors.end(), {0.5f + 0.35f * x / 1.75f, 0.5f + 0.35f * y / 1.75f, 0.6f, 1});
+  }
+  VertexArrays arrays = ring.view();
+  arrays.colors = {colors.data(), 4, 0};
+  RenderState s;
+  s.set_viewport_to(kLitSide, kLitSide);
+  s.projection = must(glu_perspective(40, 1, 2, 12));
+  s.modelview =
+      gl_translate(0.2, -0.1, -6) * must(gl_rotate(55, 1, 0.2, 0)) * gl_scale(1.3, 0.8, 1.0);
+  s.lighting = true;
+  s.normalize = true;
+  s.depth_test = true;
+  s.depth_func = CompareFunc::lequal;
+  s.shade_model = ShadeModel::flat;
+  s.cull = true;
+  s.cull_faces = Faces::front;
+  s.front_face = FrontFace::cw;
+  s.light.color_material = true;
+  s.light.color_material_faces = Faces::front;
+  s.light.color_material_mode = ColorMaterialMode::ambient_and_diffuse;
+  s.light.lights[0].enabled = true;
+  s.light.lights[0].position = {0.3, 0.6, 1, 0};
+  s.light.lights[1].enabled = true;
+  s.light.lights[1].position = {2, 2, -3, 1};
+  s.light.lights[1].diffuse = {0.5f, 0.4f, 0.3f, 1};
+  s.light.lights[1].specular = {0.5f, 0.5f, 0.5f, 1};
+  s.light.lights[1].linear_attenuation = 0.1;
+  s.light.front.specular = {0.6f, 0.6f, 0.6f, 1};
+  s.light.front.shininess = 20;
+  s.light.model.local_viewer = true;
+  s.clip_planes[0] = eye_plane({1, 0, 0, 1.2}, s.modelview);
+  s.clip_planes[3] = eye_plane({0.2, -1, 0, 1.1}, s.modelview);
+
+  auto gl = MesaRenderer::create(kLitSide, kLitSide);
+  ASSERT_TRUE(gl.ok());
+  gl->clear(kBackground);
+  ASSERT_TRUE(gl->draw(s, arrays, ring.call()).ok());
+  const Image mesa = gl->read_color();
+  const std::vector<std::uint32_t> mesa_depth = gl->read_depth();
+  Framebuffer fb = make_framebuffer(kLitSide, kLitSide);
+  fb.clear_color(kBackground);
+  fb.clear_depth(1.0);
+  Renderer renderer(2);
+  ASSERT_TRUE(renderer.draw(fb, s, arrays, ring.call()).ok());
+  const Comparison c = compare_images(mesa, fb.color(), depth_edges(mesa, mesa_depth));
+  c.record("colour_material");
+  std::printf("rastrum vs llvmpipe, colour material scene: %s\n", c.histogram().c_str());
+  EXPECT_GT(c.covered, 9000u) << c.histogram();
+  EXPECT_LE(double(c.more_off_edges), 0.001 * double(c.covered)) << c.histogram();
 }
 #endif
 
