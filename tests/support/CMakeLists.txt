@@ -13,6 +13,7 @@ get_target_property(RASTRUM_RENDER3D_SOURCES rastrum_render3d SOURCES)
 if("lighting.cpp" IN_LIST RASTRUM_RENDER3D_SOURCES)
   target_compile_definitions(rastrum_mesa_reference PUBLIC RASTRUM_RENDER3D_HAS_LIGHTING=1)
 endif()
-if("pipeline.cpp" IN_LIST RASTRUM_RENDER3D_SOURCES)
+if("pipeline.cpp" IN_LIST RASTRUM_RENDER3D_SOURCES
+   AND "lighting.cpp" IN_LIST RASTRUM_RENDER3D_SOURCES)
   target_compile_definitions(rastrum_mesa_reference PUBLIC RASTRUM_RENDER3D_HAS_PIPELINE=1)
 endif()
