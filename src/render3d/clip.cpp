@@ -6,13 +6,20 @@
 namespace rastrum::render3d::detail {
 
 PlaneMask outcode(const float* v, PlaneMask enabled, int user_offset) {
-  PlaneMask code = 0;
-  for (int p = 0; p < kFrustumPlanes + kMaxUserPlanes; ++p) {
-    if ((enabled >> p & 1u) && !(plane_distance(v, p, user_offset) >= 0)) code |= 1u << p;
+  const float x = v[0], y = v[1], z = v[2], w = v[3];
+  // The view volume's planes without a loop: this runs once per vertex.
+  PlaneMask code = PlaneMask(!(w + x >= 0)) | PlaneMask(!(w - x >= 0)) << 1 |
+                   PlaneMask(!(w + y >= 0)) << 2 | PlaneMask(!(w - y >= 0)) << 3 |
+                   PlaneMask(!(w + z >= 0)) << 4 | PlaneMask(!(w - z >= 0)) << 5;
+  code &= enabled;
+  for (int u = 0; (enabled >> kFrustumPlanes) != 0 && u < kMaxUserPlanes; ++u) {
+    if ((enabled >> (kFrustumPlanes + u) & 1u) && !(v[user_offset + u] >= 0)) {
+      code |= 1u << (kFrustumPlanes + u);
+    }
   }
   // A vertex with w <= 0 is outside some view-volume plane unless x = y = z = w = 0; that
   // point has no image, so mark it outside the near plane.
-  if (!(v[3] > 0)) code |= 1u << 4;
+  if (!(w > 0)) code |= 1u << 4;
   return code;
 }
 

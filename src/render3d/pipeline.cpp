@@ -7,6 +7,10 @@
 #include <string>
 #include <thread>
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 #include "render3d/clip_p.hpp"
 #include "render3d/raster3d_p.hpp"
 #include "render3d/worker_pool_p.hpp"
@@ -121,7 +125,9 @@ namespace {
 
 constexpr std::size_t kVertexBlock = 1024;
 constexpr std::size_t kChunkPrimitives = 1024;
-constexpr std::size_t kBatchChunks = 32;
+constexpr std::size_t kBatchChunks = 4;
+
+using V4f = float __attribute__((vector_size(16)));
 
 // Floats per post-transform vertex and where each attribute sits.
 struct Layout {
@@ -134,7 +140,8 @@ struct Layout {
 };
 
 struct FloatMatrices {
-  float mv[16], mvp[16], normal[9];
+  V4f mv[4], mvp[4];  // by columns
+  float normal[9];
 };
 
 bool finite(const Mat4& m) {
@@ -144,10 +151,19 @@ bool finite(const Mat4& m) {
   return true;
 }
 
-inline void mul4(const float* m, const float* v, float* out) {
-  for (int r = 0; r < 4; ++r) {
-    out[r] = m[r * 4] * v[0] + m[r * 4 + 1] * v[1] + m[r * 4 + 2] * v[2] + m[r * 4 + 3] * v[3];
-  }
+// M v for a matrix stored by columns (four vectors): one multiply-add per column.
+inline void mul4(const V4f* columns, const float* v, float* out) {
+  const V4f r = columns[0] * v[0] + columns[1] * v[1] + columns[2] * v[2] + columns[3] * v[3];
+  std::memcpy(out, &r, sizeof r);
+}
+
+// Nearest integer, ties to even, as the hardware's conversion does (std::lrint, inlined).
+inline std::int32_t round_to_int(float v) {
+#if defined(__SSE__)
+  return _mm_cvt_ss2si(_mm_set_ss(v));
+#else
+  return std::int32_t(std::lrint(v));
+#endif
 }
 
 template <class T>
@@ -212,6 +228,8 @@ struct Renderer::Impl {
   struct Scratch {
     std::vector<float> polygon, clipped, clip_scratch;
     std::vector<WindowVertex> window;
+    std::vector<const WindowVertex*> wp;
+    std::vector<const float*> vp;
     std::vector<float> eye, normals, light_in, primary, secondary, back_primary, back_secondary;
   };
   std::vector<Scratch> scratch;
@@ -333,8 +351,8 @@ void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
   const Mat4 mvp = s.projection * s.modelview;
   for (int r = 0; r < 4; ++r) {
     for (int c = 0; c < 4; ++c) {
-      mats.mv[r * 4 + c] = float(s.modelview.m[r][c]);
-      mats.mvp[r * 4 + c] = float(mvp.m[r][c]);
+      mats.mv[c][r] = float(s.modelview.m[r][c]);
+      mats.mvp[c][r] = float(mvp.m[r][c]);
     }
   }
   // Normals: n_eye = n M^-1 (the inverse transpose of the upper 3x3), GL 1.5 section 2.11.3.
@@ -382,8 +400,8 @@ WindowVertex Renderer::Impl::to_window(const float* v) const {
   w.inv_w = 1.0f / v[3];
   const float xw = v[0] * w.inv_w * view_scale[0] + view_offset[0];
   const float yw = v[1] * w.inv_w * view_scale[1] + view_offset[1];
-  w.x = std::int32_t(std::lrint(xw * float(detail::kSubpixelOne)));
-  w.y = std::int32_t(std::lrint(yw * float(detail::kSubpixelOne)));
+  w.x = round_to_int(xw * float(detail::kSubpixelOne));
+  w.y = round_to_int(yw * float(detail::kSubpixelOne));
   w.z = std::clamp(v[2] * w.inv_w * view_scale[2] + view_offset[2], 0.0f, 1.0f);
   return w;
 }
@@ -523,14 +541,14 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
     ++st.clipped;
     return;
   }
-  const WindowVertex* wv;
   const float* verts = nullptr;  // clipped vertex records, when clipping happened
   int count = n;
+  sc.wp.resize(std::size_t(std::max(n, 3) + detail::kFrustumPlanes + detail::kMaxUserPlanes));
+  sc.vp.resize(sc.wp.size());
+  const WindowVertex** wp = sc.wp.data();
   if (any == 0) {
-    sc.window.resize(std::size_t(n));
     for (int k = 0; k < n; ++k)
-      sc.window[std::size_t(k)] = window[ids[k]];
-    wv = sc.window.data();
+      wp[k] = &window[ids[k]];
   } else {
     ++st.clipped;
     sc.polygon.resize(std::size_t(n) * std::size_t(stride));
@@ -547,14 +565,14 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
       const float* v = verts + std::size_t(k) * std::size_t(stride);
       if (!(v[3] > 0)) return;  // only the degenerate w = 0 corner can get here
       sc.window[std::size_t(k)] = to_window(v);
+      wp[k] = &sc.window[std::size_t(k)];
     }
-    wv = sc.window.data();
   }
   // Facing from the signed area in window coordinates (GL 1.5 section 2.14.1).
   std::int64_t area2 = 0;
   for (int k = 0; k < count; ++k) {
-    const WindowVertex& p = wv[k];
-    const WindowVertex& q = wv[(k + 1) % count];
+    const WindowVertex& p = *wp[k];
+    const WindowVertex& q = *wp[k + 1 == count ? 0 : k + 1];
     area2 += std::int64_t(p.x) * q.y - std::int64_t(q.x) * p.y;
   }
   if (area2 == 0) {
@@ -572,16 +590,18 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
   const int offset = (back && layout.back >= 0) ? layout.back : layout.front;
   const float* prov = &vertices[std::size_t(provoking) * std::size_t(stride)];
   const Rgba8 flat = fragment.shade == ShadeModel::flat ? flat_color(prov, back) : Rgba8{};
+  const float** vp = sc.vp.data();
   for (int k = 0; k < count; ++k) {
-    WindowVertex& w = sc.window[std::size_t(k)];
-    w.varyings = (verts != nullptr ? verts + std::size_t(k) * std::size_t(stride)
-                                   : &vertices[std::size_t(ids[k]) * std::size_t(stride)]) +
-                 offset;
+    vp[k] = (verts != nullptr ? verts + std::size_t(k) * std::size_t(stride)
+                              : &vertices[std::size_t(ids[k]) * std::size_t(stride)]) +
+            offset;
   }
   const int varyings = fragment.shade == ShadeModel::flat ? 0 : layout.varyings;
   const std::size_t before = chunk.triangles.size();
   for (int k = 1; k + 1 < count; ++k) {
-    detail::setup_triangle(fragment, grid, wv[0], wv[k], wv[k + 1], varyings, back, flat, chunk);
+    const WindowVertex* tv[3] = {wp[0], wp[k], wp[k + 1]};
+    const float* tvar[3] = {vp[0], vp[k], vp[k + 1]};
+    detail::setup_triangle(fragment, grid, tv, tvar, varyings, back, flat, chunk);
   }
   st.triangles_rasterized += chunk.triangles.size() - before;
 }

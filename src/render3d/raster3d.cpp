@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -7,6 +8,8 @@
 namespace rastrum::render3d::detail {
 
 namespace {
+
+constexpr std::int64_t kSmallBox = 64;
 
 PixelRect tile_rect(const TileGrid& grid, int tile) {
   const std::int64_t tx = tile % grid.columns, ty = tile / grid.columns;
@@ -91,6 +94,67 @@ Rgba8 lit_fragment(const FragmentState& s, const float* v, bool back) {
           to_unorm8(c.primary.b + c.secondary.b), to_unorm8(c.primary.a)};
 }
 
+// A small flat triangle filled eight pixels at a time (see raster_triangle).
+struct SmallFill {
+  std::int32_t f[3], a[3], b[3];  // edge functions at the first pixel; steps in x and y
+  std::uint32_t* row;
+  std::size_t stride;
+  int groups, rows;
+  std::uint32_t color;
+};
+
+template <class V>
+[[gnu::always_inline]] inline std::uint64_t fill_small_body(const SmallFill& job) {
+  const V lane{0, 1, 2, 3, 4, 5, 6, 7};
+  V f[3], step[3];
+  for (int k = 0; k < 3; ++k) {
+    f[k] = job.f[k] + job.a[k] * lane;
+    step[k] = V{} + 8 * job.a[k];
+  }
+  const V color = V{} + std::int32_t(job.color);
+  V outside_count{};
+  std::uint32_t* row = job.row;
+  for (int j = 0; j < job.rows; ++j, row += job.stride) {
+    V g0 = f[0], g1 = f[1], g2 = f[2];
+    for (int g = 0; g < job.groups; ++g) {
+      const V outside = (g0 | g1 | g2) >> 31;  // all ones where outside
+      V old;
+      std::memcpy(&old, row + 8 * g, sizeof old);
+      const V out = (old & outside) | (color & ~outside);
+      std::memcpy(row + 8 * g, &out, sizeof out);
+      outside_count += outside;
+      g0 += step[0];
+      g1 += step[1];
+      g2 += step[2];
+    }
+    for (int k = 0; k < 3; ++k)
+      f[k] += job.b[k];
+  }
+  std::int64_t written = std::int64_t(job.rows) * job.groups * 8;
+  for (int k = 0; k < 8; ++k)
+    written += outside_count[k];
+  return std::uint64_t(written);
+}
+
+using V8i = std::int32_t __attribute__((vector_size(32)));
+
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target("avx2")]] std::uint64_t fill_small_avx2(const SmallFill& job) {
+  return fill_small_body<V8i>(job);
+}
+#endif
+std::uint64_t fill_small_generic(const SmallFill& job) {
+  return fill_small_body<V8i>(job);
+}
+
+std::uint64_t fill_small(const SmallFill& job) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return fill_small_avx2(job);
+#endif
+  return fill_small_generic(job);
+}
+
 std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const TriangleRecord& t,
                               PixelRect clip) {
   Image& image = s.target->color();
@@ -103,11 +167,58 @@ std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const 
   const float* planes = chunk.pool.data() + t.planes;
   const int n = t.plane_count;
 
-  if (s.shade == ShadeModel::flat && !s.depth_test) {
+  const std::uint32_t flat_word = std::bit_cast<std::uint32_t>(t.flat);
+  auto* words = reinterpret_cast<std::uint32_t*>(pixels);
+  const bool fill_only = s.shade == ShadeModel::flat && !s.depth_test;
+  // Small triangles (box at most kSmallBox pixels a side) are tested pixel by pixel in
+  // 32-bit integers: a coordinate difference is then at most 2^14 + 2^8 fixed-point units,
+  // so an edge function at a centre in the box is below 2^30. The loops carry no branch on
+  // coverage, so the compiler vectorises them.
+  if (fill_only && t.box.xmax - t.box.xmin < kSmallBox && t.box.ymax - t.box.ymin < kSmallBox) {
+    if (r.empty()) return 0;
+    // Eight pixels at a time from a multiple of 8: the extra pixels stay inside the tile
+    // (tiles start at multiples of 64) and fail the edge test because they are outside
+    // the triangle's box, so writing them back unchanged is safe. Only a viewport edge
+    // inside the group needs the pixel-exact loop below.
+    const std::int64_t lo = r.xmin & ~std::int64_t(7), hi = r.xmax | 7;
+    if (lo >= s.bounds.xmin && hi <= s.bounds.xmax && lo >= clip.xmin && hi <= clip.xmax) {
+      SmallFill job;
+      for (int k = 0; k < 3; ++k) {
+        job.f[k] = std::int32_t(e.a[k] * lo + e.b[k] * r.ymin + e.c[k]);
+        job.a[k] = std::int32_t(e.a[k]);
+        job.b[k] = std::int32_t(e.b[k]);
+      }
+      job.row = words + std::size_t(r.ymin) * width + std::size_t(lo);
+      job.stride = width;
+      job.groups = int((hi - lo + 1) / 8);
+      job.rows = int(r.ymax - r.ymin + 1);
+      job.color = flat_word;
+      return fill_small(job);
+    }
+    const std::int64_t n = r.xmax - r.xmin + 1;
+    for (std::int64_t j = r.ymin; j <= r.ymax; ++j) {
+      std::int32_t f[3], a[3];
+      for (int k = 0; k < 3; ++k) {
+        f[k] = std::int32_t(e.a[k] * r.xmin + e.b[k] * j + e.c[k]);
+        a[k] = std::int32_t(e.a[k]);
+      }
+      std::uint32_t* row = words + std::size_t(j) * width + std::size_t(r.xmin);
+      std::uint32_t count = 0;
+      for (std::int32_t i = 0; i < std::int32_t(n); ++i) {
+        const std::int32_t inside = (f[0] + a[0] * i) | (f[1] + a[1] * i) | (f[2] + a[2] * i);
+        const std::uint32_t outside = std::uint32_t(inside >> 31);  // all ones when outside
+        row[i] = (row[i] & outside) | (flat_word & ~outside);
+        count += 1u + outside;
+      }
+      written += count;
+    }
+    return written;
+  }
+  if (fill_only) {
     edge_spans(e, r.ymin, r.ymax, r.xmin, r.xmax,
                [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
-                 std::fill(pixels + std::size_t(j) * width + std::size_t(i0),
-                           pixels + std::size_t(j) * width + std::size_t(i1) + 1, t.flat);
+                 std::fill_n(words + std::size_t(j) * width + std::size_t(i0),
+                             std::size_t(i1 - i0 + 1), flat_word);
                  written += std::uint64_t(i1 - i0 + 1);
                });
     return written;
@@ -225,14 +336,21 @@ std::uint64_t raster_point(const FragmentState& s, const PointRecord& p, PixelRe
 
 }  // namespace
 
-void setup_triangle(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
-                    const WindowVertex& b, const WindowVertex& c, int varying_count,
-                    bool back_facing, Rgba8 flat, Chunk& chunk) {
+void setup_triangle(const FragmentState& state, const TileGrid& grid,
+                    const WindowVertex* const (&vertices)[3], const float* const (&varyings)[3],
+                    int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk) {
+  const WindowVertex& a = *vertices[0];
+  const WindowVertex& b = *vertices[1];
+  const WindowVertex& c = *vertices[2];
   const std::int64_t area2 = (std::int64_t(b.x) - a.x) * (std::int64_t(c.y) - a.y) -
                              (std::int64_t(c.x) - a.x) * (std::int64_t(b.y) - a.y);
   if (area2 == 0) return;
   const WindowVertex* v[3] = {&a, &b, &c};
-  if (area2 < 0) std::swap(v[1], v[2]);
+  const float* var[3] = {varyings[0], varyings[1], varyings[2]};
+  if (area2 < 0) {
+    std::swap(v[1], v[2]);
+    std::swap(var[1], var[2]);
+  }
   TriangleRecord t;
   for (int k = 0; k < 3; ++k) {
     t.x[std::size_t(k)] = v[k]->x;
@@ -255,11 +373,13 @@ void setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
   plane.x2 = float(t.x[2] - t.x[0]) * kToPixels;
   plane.y2 = float(t.y[2] - t.y[0]) * kToPixels;
   plane.inv_det = float(double(kSubpixelOne) * kSubpixelOne / double(std::abs(area2)));
-  float zp[3];
-  plane.fit(v[0]->z, v[1]->z, v[2]->z, zp);
-  t.z0 = zp[0];
-  t.dzdx = zp[1];
-  t.dzdy = zp[2];
+  if (state.depth_test) {
+    float zp[3];
+    plane.fit(v[0]->z, v[1]->z, v[2]->z, zp);
+    t.z0 = zp[0];
+    t.dzdx = zp[1];
+    t.dzdy = zp[2];
+  }
   t.planes = std::uint32_t(chunk.pool.size());
   if (state.shade != ShadeModel::flat && varying_count > 0) {
     t.perspective = !(v[0]->inv_w == v[1]->inv_w && v[1]->inv_w == v[2]->inv_w);
@@ -270,12 +390,11 @@ void setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
       plane.fit(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w, out);
       out += 3;
       for (int k = 0; k < varying_count; ++k, out += 3) {
-        plane.fit(v[0]->varyings[k] * v[0]->inv_w, v[1]->varyings[k] * v[1]->inv_w,
-                  v[2]->varyings[k] * v[2]->inv_w, out);
+        plane.fit(var[0][k] * v[0]->inv_w, var[1][k] * v[1]->inv_w, var[2][k] * v[2]->inv_w, out);
       }
     } else {
       for (int k = 0; k < varying_count; ++k, out += 3) {
-        plane.fit(v[0]->varyings[k], v[1]->varyings[k], v[2]->varyings[k], out);
+        plane.fit(var[0][k], var[1][k], var[2][k], out);
       }
     }
   }

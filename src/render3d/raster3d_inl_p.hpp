@@ -17,11 +17,12 @@ inline std::int64_t ceil_div(std::int64_t n, std::int64_t m) {  // m > 0
 }
 
 // Pixels whose centres 256 i + 128 lie in [lo, hi] (fixed point).
+// (Arithmetic shifts are floor divisions by 256.)
 inline std::int64_t first_centre(std::int64_t lo) {
-  return ceil_div(lo - kSubpixelHalf, kSubpixelOne);
+  return -((kSubpixelHalf - lo) >> kSubpixelBits);
 }
 inline std::int64_t last_centre(std::int64_t hi) {
-  return floor_div(hi - kSubpixelHalf, kSubpixelOne);
+  return (hi - kSubpixelHalf) >> kSubpixelBits;
 }
 
 // Edge k of a counter-clockwise triangle as F_k(i, j) = a i + b j + c at the centre of

@@ -97,9 +97,9 @@ struct TileGrid {
 // Setup: fills a record (colours resolved for the primitive's facing by the caller) and
 // bins it into the tiles its box touches. `varyings` values per vertex: smooth shading
 // interpolates `count` of them. flat: colour already resolved in `flat`.
-void setup_triangle(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
-                    const WindowVertex& b, const WindowVertex& c, int varying_count,
-                    bool back_facing, Rgba8 flat, Chunk& chunk);
+void setup_triangle(const FragmentState& state, const TileGrid& grid,
+                    const WindowVertex* const (&vertices)[3], const float* const (&varyings)[3],
+                    int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk);
 void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
                 const WindowVertex& b, int varying_count, double width, bool flat_shaded,
                 Rgba8 flat, Chunk& chunk);

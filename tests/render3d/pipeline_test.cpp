@@ -374,6 +374,68 @@ TEST(Renderer, FullScreenQuadCoversEveryPixelOnce) {
     ASSERT_EQ(p, (Rgba8{255, 255, 255, 255}));
 }
 
+TEST(Renderer, FastFillPathsMatchTheReferenceCoverage) {
+  // Flat triangles without depth take the vectorised small-triangle path or the span path;
+  // both must cover exactly the reference pixels, also at framebuffer and viewport edges
+  // that are not multiples of the fill's 8-pixel groups.
+  Rng rng{41};
+  const int w = 203, h = 150;
+  auto fb = r3::Framebuffer::create(w, h).value();
+  r3::Renderer renderer(2);
+  for (int t = 0; t < 1500; ++t) {
+    r3::RenderState s;
+    const int vx = t % 3 == 0 ? int(rng.below(20)) : 0, vy = t % 3 == 0 ? int(rng.below(20)) : 0;
+    const int vw = w - vx - (t % 3 == 0 ? int(rng.below(20)) : 0);
+    const int vh = h - vy - (t % 3 == 0 ? int(rng.below(20)) : 0);
+    s.viewport = {double(vx), double(vy), double(vw), double(vh)};
+    s.shade_model = r3::ShadeModel::flat;
+    // Identity matrices and normalised device coordinates that are multiples of 2^-10: the
+    // viewport transform is then exact in float, so the snapped window coordinates are
+    // known exactly (rounded half to even, as the hardware conversion does).
+    const double size = t % 4 == 0 ? 1.5 : 0.12;
+    const double cx = rng.uniform(-1.1, 1.1), cy = rng.uniform(-1.1, 1.1);
+    float pos[6];
+    double win[6];
+    for (int k = 0; k < 3; ++k) {
+      pos[2 * k] = float(std::round((cx + rng.uniform(-size, size)) * 1024) / 1024);
+      pos[2 * k + 1] = float(std::round((cy + rng.uniform(-size, size)) * 1024) / 1024);
+      win[2 * k] = double(pos[2 * k]) * (vw / 2.0) + (vx + vw / 2.0);
+      win[2 * k + 1] = double(pos[2 * k + 1]) * (vh / 2.0) + (vy + vh / 2.0);
+    }
+    fb.clear_color({0, 0, 0, 0});
+    r3::VertexArrays a;
+    a.count = 3;
+    a.positions = {pos, 2, 0};
+    ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, 3, {}}).ok());
+    // Triangles crossing the viewport are clipped first; compare only unclipped ones.
+    bool inside = true;
+    for (int k = 0; k < 3; ++k) {
+      inside = inside && std::abs(pos[2 * k]) <= 1 && std::abs(pos[2 * k + 1]) <= 1;
+    }
+    std::uint64_t covered = 0;
+    for (int j = 0; j < h; ++j) {
+      for (int i = 0; i < w; ++i) {
+        const bool got = fb.color().at(i, j).a != 0;
+        covered += got;
+        const bool in_viewport = i >= vx && i < vx + vw && j >= vy && j < vy + vh;
+        if (!in_viewport) {
+          ASSERT_FALSE(got) << "outside the viewport: triangle " << t;
+          continue;
+        }
+        if (!inside) continue;
+        std::array<std::int64_t, 3> fx{}, fy{};
+        for (int k = 0; k < 3; ++k) {
+          fx[std::size_t(k)] = std::int64_t(std::nearbyint(win[2 * k] * 256));
+          fy[std::size_t(k)] = std::int64_t(std::nearbyint(win[2 * k + 1] * 256));
+        }
+        ASSERT_EQ(got, reference_inside(fx, fy, i, j))
+            << "triangle " << t << " pixel " << i << "," << j;
+      }
+    }
+    ASSERT_EQ(covered, renderer.last_stats().fragments) << t;
+  }
+}
+
 TEST(Renderer, ProvokingVertexIsLastForTrianglesAndFirstForPolygons) {
   auto fb = r3::Framebuffer::create(32, 32).value();
   r3::Renderer renderer(1);
