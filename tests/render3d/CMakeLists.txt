@@ -1,4 +1,6 @@
 rastrum_test(render3d_tests SOURCES transform3d_test.cpp LIBS rastrum::render3d gmpxx gmp)
+rastrum_test(render3d_lighting_tests SOURCES lighting_test.cpp LIBS rastrum::render3d)
+rastrum_test(render3d_glm_tests SOURCES glm_test.cpp LIBS rastrum::render3d)
 rastrum_test(render3d_mesh_tests SOURCES mesh_test.cpp LIBS rastrum::render3d)
 target_compile_definitions(render3d_mesh_tests
   PRIVATE RASTRUM_MESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
