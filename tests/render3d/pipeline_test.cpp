@@ -11,6 +11,7 @@
 #include <map>
 #include <vector>
 
+#include "rastrum/render3d/mesh.hpp"
 #include "rastrum/render3d/pipeline.hpp"
 #include "render3d/clip_p.hpp"
 #include "render3d/raster3d_p.hpp"
@@ -434,6 +435,102 @@ TEST(Renderer, FastFillPathsMatchTheReferenceCoverage) {
     }
     ASSERT_EQ(covered, renderer.last_stats().fragments) << t;
   }
+}
+
+// Draws `mesh` under `modelview` one triangle at a time (flat white, no depth test) and
+// counts, per pixel, the front-facing and the back-facing triangles covering it.
+struct Coverings {
+  std::vector<int> front, back;
+};
+
+Coverings coverings(const r3::Mesh& mesh, const rastrum::Mat4& modelview, int size) {
+  auto fb = r3::Framebuffer::create(size, size).value();
+  r3::Renderer renderer(1);
+  r3::RenderState s;
+  s.set_viewport_to(size, size);
+  s.projection = r3::glu_perspective(40, 1, 1, 20).value();
+  s.modelview = modelview;
+  s.shade_model = r3::ShadeModel::flat;
+  s.cull = true;
+  r3::VertexArrays a;
+  a.count = mesh.vertex_count();
+  a.positions = {mesh.positions.data(), 3, 0};
+  Coverings c;
+  c.front.assign(std::size_t(size) * std::size_t(size), 0);
+  c.back = c.front;
+  for (r3::Faces culled : {r3::Faces::back, r3::Faces::front}) {
+    s.cull_faces = culled;
+    std::vector<int>& count = culled == r3::Faces::back ? c.front : c.back;
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+      fb.clear_color({0, 0, 0, 0});
+      const std::span<const std::uint32_t> tri(mesh.indices.data() + 3 * t, 3);
+      EXPECT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, 3, tri}).ok());
+      if (renderer.last_stats().fragments == 0) continue;
+      const auto pixels = fb.color().pixels();
+      for (std::size_t k = 0; k < pixels.size(); ++k)
+        count[k] += pixels[k].a != 0 ? 1 : 0;
+    }
+  }
+  return c;
+}
+
+TEST(Watertightness, ClosedMeshesInRandomOrientationsCoverTheirSilhouetteExactlyOnce) {
+  // Seen from outside, a ray through a pixel centre enters a closed, consistently oriented
+  // mesh as often as it leaves it: front-facing and back-facing coverings are equal at
+  // every pixel, in every orientation. A crack along a shared edge breaks the equality on
+  // one side, a pixel drawn by both neighbours on the other. A convex mesh is entered at
+  // most once: its front faces cover each silhouette pixel exactly once, and one draw call
+  // of the whole mesh with back faces culled writes exactly those pixels.
+  Rng rng{77};
+  const r3::Mesh meshes[] = {r3::make_sphere(1.2, 24, 16).value(), r3::make_cube(1.8).value(),
+                             r3::make_torus(0.35, 0.9, 12, 20).value()};
+  const int size = 72;
+  int torus_layers = 0;
+  for (int m = 0; m < 3; ++m) {
+    for (int round = 0; round < 12; ++round) {
+      const double angle = rng.uniform(0, 360);
+      const rastrum::Mat4 mv =
+          r3::gl_translate(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), -6) *
+          r3::gl_rotate(angle, rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.1, 1)).value();
+      const Coverings c = coverings(meshes[m], mv, size);
+      int silhouette = 0, layered = 0;  // pixels covered once or more, twice or more
+      for (std::size_t k = 0; k < c.front.size(); ++k) {
+        ASSERT_EQ(c.front[k], c.back[k]) << "mesh " << m << " round " << round << " pixel " << k;
+        silhouette += c.front[k] > 0;
+        layered += c.front[k] > 1;
+        if (m < 2) {
+          ASSERT_LE(c.front[k], 1) << "convex mesh " << m << " pixel " << k;
+        }
+      }
+      EXPECT_GT(silhouette, 300);
+      if (m == 2) {
+        torus_layers += layered;
+        continue;
+      }
+      auto fb = r3::Framebuffer::create(size, size).value();
+      fb.clear_color({0, 0, 0, 0});
+      r3::Renderer renderer(2);
+      r3::RenderState s;
+      s.set_viewport_to(size, size);
+      s.projection = r3::glu_perspective(40, 1, 1, 20).value();
+      s.modelview = mv;
+      s.cull = true;
+      r3::VertexArrays a;
+      a.count = meshes[m].vertex_count();
+      a.positions = {meshes[m].positions.data(), 3, 0};
+      ASSERT_TRUE(
+          renderer
+              .draw(fb, s, a,
+                    {r3::Primitive::triangles, 0, meshes[m].indices.size(), meshes[m].indices})
+              .ok());
+      EXPECT_EQ(renderer.last_stats().fragments, std::uint64_t(silhouette));
+      const auto pixels = fb.color().pixels();
+      for (std::size_t k = 0; k < pixels.size(); ++k) {
+        ASSERT_EQ(pixels[k].a != 0, c.front[k] == 1) << "mesh " << m << " pixel " << k;
+      }
+    }
+  }
+  EXPECT_GT(torus_layers, 0);  // seen edge-on, the torus covers pixels twice
 }
 
 TEST(Renderer, ProvokingVertexIsLastForTrianglesAndFirstForPolygons) {
