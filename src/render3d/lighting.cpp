@@ -385,6 +385,7 @@ struct Block {
   alignas(64) float amb[3][kBlock], dif[3][kBlock], spe[3][kBlock];  // sums over the lights
   alignas(64) float emission[3][kBlock], ambient[3][kBlock], diffuse[3][kBlock],
       specular[3][kBlock], alpha[kBlock];
+  alignas(64) float out[3][kBlock], out2[3][kBlock];  // primary and secondary RGB
 };
 
 void fill_material(Block& b, const Material& m) {
@@ -477,14 +478,18 @@ template <bool kWeighted>
 [[gnu::always_inline]] inline void accumulate(Block& b, const PlannedLight& p, const float* weight,
                                               const float* n_dot_l, const float* highlight,
                                               std::size_t count) {
-  for (std::size_t c = 0; c < 3; ++c) {
-    const float ld = p.diffuse[c], ls = p.specular[c];
-    for (std::size_t k = 0; k < count; ++k) {
-      const float w = kWeighted ? weight[k] : 1.0f;
-      const float diffuse = lf::select(n_dot_l[k] > 0.0f, n_dot_l[k], 0.0f);
-      b.dif[c][k] += w * diffuse * ld;
-      b.spe[c][k] += w * highlight[k] * ls;
-    }
+  const float d0 = p.diffuse[0], d1 = p.diffuse[1], d2 = p.diffuse[2];
+  const float s0 = p.specular[0], s1 = p.specular[1], s2 = p.specular[2];
+  for (std::size_t k = 0; k < count; ++k) {
+    const float w = kWeighted ? weight[k] : 1.0f;
+    const float diffuse = w * lf::select(n_dot_l[k] > 0.0f, n_dot_l[k], 0.0f);
+    const float highlight_k = w * highlight[k];
+    b.dif[0][k] += diffuse * d0;
+    b.dif[1][k] += diffuse * d1;
+    b.dif[2][k] += diffuse * d2;
+    b.spe[0][k] += highlight_k * s0;
+    b.spe[1][k] += highlight_k * s1;
+    b.spe[2][k] += highlight_k * s2;
   }
 }
 
@@ -597,8 +602,6 @@ struct Arrays {
     else
       light_directional(b, plan, p, count);
   }
-  float* primary = a.primary + 4 * first;
-  float* secondary = a.secondary ? a.secondary + 4 * first : nullptr;
   // Specular goes to the primary colour, or to the secondary one when separate.
   const float keep_specular = plan.separate ? 0.0f : 1.0f, separate_specular = 1.0f - keep_specular;
   for (std::size_t c = 0; c < 3; ++c) {
@@ -606,13 +609,26 @@ struct Arrays {
       const float lit =
           b.emission[c][k] + b.ambient[c][k] * b.amb[c][k] + b.diffuse[c][k] * b.dif[c][k];
       const float highlight = b.specular[c][k] * b.spe[c][k];
-      primary[4 * k + c] = lf::clamp_unit(lit + highlight * keep_specular);
-      if (secondary) secondary[4 * k + c] = lf::clamp_unit(highlight * separate_specular);
+      b.out[c][k] = lf::clamp_unit(lit + highlight * keep_specular);
+      b.out2[c][k] = lf::clamp_unit(highlight * separate_specular);
     }
   }
+  // Interleaved stores, four channels of a vertex at a time.
+  float* primary = a.primary + 4 * first;
   for (std::size_t k = 0; k < count; ++k) {
+    primary[4 * k] = b.out[0][k];
+    primary[4 * k + 1] = b.out[1][k];
+    primary[4 * k + 2] = b.out[2][k];
     primary[4 * k + 3] = lf::clamp_unit(b.alpha[k]);
-    if (secondary) secondary[4 * k + 3] = 0.0f;
+  }
+  if (a.secondary) {
+    float* secondary = a.secondary + 4 * first;
+    for (std::size_t k = 0; k < count; ++k) {
+      secondary[4 * k] = b.out2[0][k];
+      secondary[4 * k + 1] = b.out2[1][k];
+      secondary[4 * k + 2] = b.out2[2][k];
+      secondary[4 * k + 3] = 0.0f;
+    }
   }
 }
 
