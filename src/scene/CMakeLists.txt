@@ -1,5 +1,6 @@
 # nlohmann_json is header-only and used only inside the loader: BUILD_INTERFACE keeps it
 # out of the installed package's link interface.
 rastrum_module(scene SOURCES scene.cpp parse.cpp suggest.cpp showcase.cpp
-  DEPS rastrum_core rastrum_raster rastrum_geometry rastrum_color rastrum_halftone rastrum_plot rastrum_fractal
+  parse3d.cpp scene3d_model.cpp scene3d.cpp
+  DEPS rastrum_core rastrum_raster rastrum_geometry rastrum_color rastrum_halftone rastrum_plot rastrum_fractal rastrum_render3d
   PRIVATE_DEPS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -24,10 +24,13 @@
 #include "rastrum/fractal/ifs.hpp"
 #include "rastrum/geometry/transform2d.hpp"
 #include "rastrum/scene/scene.hpp"
+#include "scene/parse_p.hpp"
+#include "scene/scene3d_p.hpp"
 #include "scene/suggest_p.hpp"
 
 namespace rastrum::scene {
-namespace {
+// The readers of single values, shared with the 3D part of the loader (parse3d.cpp).
+namespace parse_detail {
 
 using json = nlohmann::json;
 using Keys = std::initializer_list<std::string_view>;
@@ -256,6 +259,12 @@ Result<std::vector<Point>> get_points(const json& v, std::string_view path, Get 
   }
   return points;
 }
+
+}  // namespace parse_detail
+
+namespace {
+
+using namespace parse_detail;
 
 // One of a fixed set of names.
 template <class Enum>
@@ -801,7 +810,7 @@ Result<Shape> parse_group(const json& v, std::string_view path, int depth) {
 
 const Keys kShapeTypes = {
     "line", "polyline", "polygon", "flood_fill", "boundary_fill", "dither", "chromaticity_diagram",
-    "ifs",  "clip",     "group"};
+    "ifs",  "scene3d",  "clip",    "group"};
 
 // `depth` counts the clips and groups around the shape; bounded, so this recursion is too.
 Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
@@ -819,6 +828,11 @@ Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
   if (name == "dither") return parse_dither(v, path);
   if (name == "chromaticity_diagram") return parse_chromaticity_diagram(v, path);
   if (name == "ifs") return parse_ifs(v, path);
+  if (name == "scene3d") {
+    auto shape = parse_scene3d(v, path);
+    if (!shape) return shape.error();
+    return Shape{std::move(*shape)};
+  }
   if (name == "clip" || name == "group") {
     if (depth >= kMaxNesting)
       return fail(
@@ -826,8 +840,9 @@ Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
     return name == "clip" ? parse_clip(v, path, depth) : parse_group(v, path, depth);
   }
   std::string message = "unknown shape type " + quote(name);
-  if (auto hint = detail::closest_match(name, {"line", "polyline", "polygon", "flood_fill",
-                                               "boundary_fill", "dither", "clip", "group", "ifs"}))
+  if (auto hint =
+          detail::closest_match(name, {"line", "polyline", "polygon", "flood_fill", "boundary_fill",
+                                       "dither", "clip", "group", "ifs", "scene3d"}))
     message += " (did you mean " + quote(*hint) + "?)";
   else
     message += " (expected " + list_names(kShapeTypes) + ")";
@@ -988,6 +1003,7 @@ Result<Scene> parse_scene(std::string_view text, std::string_view source_name) {
   if (tracker.duplicate()) return make_error(prefix + tracker.duplicate()->message);
   auto scene = parse_document(root);
   if (!scene) return make_error(prefix + scene.error().message);
+  resolve_obj_paths(scene->shapes, source_name);
   return scene;
 }
 

@@ -18,6 +18,7 @@
 #include "rastrum/geometry/clip_polygon.hpp"
 #include "rastrum/geometry/transform2d.hpp"
 #include "rastrum/plot/chromaticity_diagram.hpp"
+#include "scene/scene3d_p.hpp"
 
 namespace rastrum::scene {
 namespace {
@@ -309,7 +310,8 @@ struct Frame {
 
 // Draws `root` and everything nested in it, children in order, depth first. Errors name
 // the nested place below `prefix`, e.g. "shapes[2].shapes[0]: ...".
-Status draw_tree(Image& image, const Shape& root, const std::string& prefix) {
+// `threads` goes to the 3D renderer.
+Status draw_tree(Image& image, const Shape& root, const std::string& prefix, int threads) {
   std::vector<Frame> stack;
   stack.push_back({std::span<const Shape>(&root, 1), 0, Context{}});
   while (!stack.empty()) {
@@ -339,6 +341,9 @@ Status draw_tree(Image& image, const Shape& root, const std::string& prefix) {
             return draw_chromaticity_diagram(image, s, context);
           } else if constexpr (std::is_same_v<T, IfsShape>) {
             return draw_ifs(image, s, context);
+          } else if constexpr (std::is_same_v<T, Scene3dShape>) {
+            // Like a dither region, groups do not move it; clips narrow it.
+            return draw_scene3d(image, s, area_clip(image, context), threads);
           } else if constexpr (std::is_same_v<T, ClipShape>) {
             Context inner = context;
             inner.line_clipper = s.line_algorithm;
@@ -405,7 +410,7 @@ bool operator==(const GroupShape& a, const GroupShape& b) {
 }
 
 Status draw_shape(Image& image, const Shape& shape) {
-  return draw_tree(image, shape, "");
+  return draw_tree(image, shape, "", 0);
 }
 
 Result<Image> render_scene(const Scene& scene, const RenderOptions& options) {
@@ -413,7 +418,8 @@ Result<Image> render_scene(const Scene& scene, const RenderOptions& options) {
   if (!image) return make_error("canvas: " + image.error().message);
   const std::size_t total = scene.shapes.size();
   for (std::size_t i = 0; i < total; ++i) {
-    if (auto status = draw_tree(*image, scene.shapes[i], "shapes[" + std::to_string(i) + "]");
+    if (auto status = draw_tree(*image, scene.shapes[i], "shapes[" + std::to_string(i) + "]",
+                                options.threads);
         !status)
       return status.error();
     if (options.progress) options.progress(i + 1, total);

@@ -303,7 +303,7 @@ TEST(SceneParse, ShapeTypes) {
   EXPECT_EQ(error_of(with_shapes(R"({"type": "circle"})")),
             R"(scene.json: shapes[0].type: unknown shape type "circle" (expected "line", )"
             R"("polyline", "polygon", "flood_fill", "boundary_fill", "dither", )"
-            R"("chromaticity_diagram", "ifs", "clip", or "group"))");
+            R"("chromaticity_diagram", "ifs", "scene3d", "clip", or "group"))");
   EXPECT_EQ(error_of(with_shapes(R"({"type": "ifs", "preset": "fern"})")), "ok");
   EXPECT_EQ(
       error_of(with_shapes(R"({"type": "flood-fill"})")),

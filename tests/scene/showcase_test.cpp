@@ -91,6 +91,8 @@ TEST(SceneShowcase, UsesEveryShapeAlgorithmAndRule) {
             used["chromaticity diagram"]++;
           } else if constexpr (std::is_same_v<T, DitherShape>) {
             used["dither " + std::string(halftone::method_name(s.spec.method))]++;
+          } else if constexpr (std::is_same_v<T, Scene3dShape>) {
+            used["scene3d"]++;
           } else if constexpr (std::is_same_v<T, ClipShape>) {
             used[s.polygon_algorithm == PolygonClipAlgorithm::sutherland_hodgman
                      ? "clip sutherland-hodgman"

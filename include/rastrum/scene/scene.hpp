@@ -43,6 +43,7 @@
 #include "rastrum/raster/fill.hpp"
 #include "rastrum/raster/line.hpp"
 #include "rastrum/raster/polygon.hpp"
+#include "rastrum/scene/scene3d.hpp"
 
 namespace rastrum::scene {
 
@@ -153,9 +154,9 @@ enum class PolygonClipAlgorithm { sutherland_hodgman, weiler_atherton };
 
 struct ClipShape;
 struct GroupShape;
-using Shape =
-    std::variant<LineShape, PolylineShape, PolygonShape, FloodFillShape, BoundaryFillShape,
-                 DitherShape, ChromaticityDiagramShape, IfsShape, ClipShape, GroupShape>;
+using Shape = std::variant<LineShape, PolylineShape, PolygonShape, FloodFillShape,
+                           BoundaryFillShape, DitherShape, ChromaticityDiagramShape, IfsShape,
+                           Scene3dShape, ClipShape, GroupShape>;
 
 // Nesting limit of "clip" and "group".
 inline constexpr int kMaxNesting = 32;
@@ -192,6 +193,9 @@ Result<Scene> parse_scene(std::string_view json, std::string_view source_name);
 struct RenderOptions {
   // Called after each shape with (shapes done, shapes in all), e.g. for a progress bar.
   std::function<void(std::size_t, std::size_t)> progress;
+  // Threads of the 3D renderer ("scene3d" shapes); 0: one per hardware thread. The pixels
+  // do not depend on it.
+  int threads = 0;
 };
 
 // Draws one shape into an image (clipped to it); "clip" and "group" draw their shapes.
