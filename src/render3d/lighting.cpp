@@ -315,6 +315,12 @@ struct Plan {
   int light_count = 0;
 };
 
+void copy_rgb(float (&target)[3], RgbaF c) {
+  target[0] = c.r;
+  target[1] = c.g;
+  target[2] = c.b;
+}
+
 Plan make_plan(const LightingState& state, bool back) {
   Plan plan;
   plan.back = back;
@@ -326,15 +332,13 @@ Plan make_plan(const LightingState& state, bool back) {
   plan.material = back ? state.back : state.front;
   plan.shininess = float(plan.material.shininess);
   plan.needs_positions = plan.local_viewer;
-  const Rgb scene_ambient = rgb_of(state.model.ambient);
-  Rgb base = scene_ambient;
+  Rgb base = rgb_of(state.model.ambient);
   for (const Light& light : state.lights) {
     if (!light.enabled) continue;
     PlannedLight& p = plan.lights[std::size_t(plan.light_count++)];
-    p.ambient[0] = light.ambient.r, p.ambient[1] = light.ambient.g, p.ambient[2] = light.ambient.b;
-    p.diffuse[0] = light.diffuse.r, p.diffuse[1] = light.diffuse.g, p.diffuse[2] = light.diffuse.b;
-    p.specular[0] = light.specular.r, p.specular[1] = light.specular.g,
-    p.specular[2] = light.specular.b;
+    copy_rgb(p.ambient, light.ambient);
+    copy_rgb(p.diffuse, light.diffuse);
+    copy_rgb(p.specular, light.specular);
     if (light.position.w != 0) {
       p.positional = true;
       plan.needs_positions = true;
