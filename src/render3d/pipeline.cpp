@@ -286,15 +286,6 @@ Status Renderer::Impl::validate(const Framebuffer& target, const RenderState& s,
                       std::to_string(call.count) + " run past the " + std::to_string(available) +
                       (call.indices.empty() ? " vertices of the arrays" : " indices"));
   }
-  if (!call.indices.empty()) {
-    std::uint32_t top = 0;
-    for (std::size_t k = call.first; k < call.first + call.count; ++k)
-      top = std::max(top, call.indices[k]);
-    if (call.count > 0 && top >= a.count) {
-      return make_error("draw: index " + std::to_string(top) + " is past the " +
-                        std::to_string(a.count) + " vertices of the arrays");
-    }
-  }
   const Viewport& v = s.viewport;
   constexpr double kMaxOffset = kMaxImageSide;
   if (!(v.width > 0 && v.height > 0 && v.width <= kMaxImageSide && v.height <= kMaxImageSide)) {
@@ -570,10 +561,15 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
   }
   // Facing from the signed area in window coordinates (GL 1.5 section 2.14.1).
   std::int64_t area2 = 0;
-  for (int k = 0; k < count; ++k) {
-    const WindowVertex& p = *wp[k];
-    const WindowVertex& q = *wp[k + 1 == count ? 0 : k + 1];
-    area2 += std::int64_t(p.x) * q.y - std::int64_t(q.x) * p.y;
+  if (count == 3) {
+    area2 = (std::int64_t(wp[1]->x) - wp[0]->x) * (std::int64_t(wp[2]->y) - wp[0]->y) -
+            (std::int64_t(wp[2]->x) - wp[0]->x) * (std::int64_t(wp[1]->y) - wp[0]->y);
+  } else {
+    for (int k = 0; k < count; ++k) {
+      const WindowVertex& p = *wp[k];
+      const WindowVertex& q = *wp[k + 1 == count ? 0 : k + 1];
+      area2 += std::int64_t(p.x) * q.y - std::int64_t(q.x) * p.y;
+    }
   }
   if (area2 == 0) {
     ++st.culled;
@@ -684,12 +680,38 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
   std::size_t lo = indexed ? SIZE_MAX : call.first, hi = indexed ? 0 : call.first + n;
   m.used.clear();
   if (indexed) {
+    // Which vertices the indices use, in parallel: each task marks its slice of the
+    // indices (relaxed atomic stores of the same value) and keeps its own range.
     m.used.assign(arrays.count, 0);
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t v = id(k);
-      m.used[v] = 1;
-      lo = std::min<std::size_t>(lo, v);
-      hi = std::max<std::size_t>(hi, std::size_t(v) + 1);
+    constexpr std::size_t kIndexSlice = 1 << 16;
+    const std::size_t slices = (n + kIndexSlice - 1) / kIndexSlice;
+    std::vector<std::pair<std::size_t, std::size_t>> ranges(slices, {SIZE_MAX, 0});
+    std::atomic<bool> bad{false};
+    m.pool.run(slices, [&](std::size_t task, int) {
+      const std::size_t k0 = task * kIndexSlice, k1 = std::min(n, k0 + kIndexSlice);
+      std::size_t low = SIZE_MAX, high = 0;
+      for (std::size_t k = k0; k < k1; ++k) {
+        const std::uint32_t v = id(k);
+        if (v >= arrays.count) {
+          bad.store(true, std::memory_order_relaxed);
+          return;
+        }
+        std::atomic_ref<std::uint8_t>(m.used[v]).store(1, std::memory_order_relaxed);
+        low = std::min<std::size_t>(low, v);
+        high = std::max<std::size_t>(high, std::size_t(v) + 1);
+      }
+      ranges[task] = {low, high};
+    });
+    if (bad.load()) {
+      std::uint32_t top = 0;
+      for (std::size_t k = 0; k < n; ++k)
+        top = std::max(top, id(k));
+      return make_error("draw: index " + std::to_string(top) + " is past the " +
+                        std::to_string(arrays.count) + " vertices of the arrays");
+    }
+    for (const auto& [low, high] : ranges) {
+      lo = std::min(lo, low);
+      hi = std::max(hi, high);
     }
   }
   m.vertices.resize(hi * std::size_t(m.layout.stride));

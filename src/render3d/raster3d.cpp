@@ -70,7 +70,8 @@ bool depth_passes(CompareFunc f, std::uint32_t incoming, std::uint32_t stored) {
 
 std::uint32_t depth_value(float z) {
   z = z < 0 ? 0 : (z > 1 ? 1 : z);
-  return static_cast<std::uint32_t>(std::lrint(double(z) * Framebuffer::kDepthMax));
+  // Nearest (z >= 0 here, so truncating z * max + 1/2 rounds; a plain conversion).
+  return static_cast<std::uint32_t>(double(z) * Framebuffer::kDepthMax + 0.5);
 }
 
 // Depth test and write for one fragment; true when the fragment survives.
@@ -372,7 +373,7 @@ void setup_triangle(const FragmentState& state, const TileGrid& grid,
   plane.y1 = float(t.y[1] - t.y[0]) * kToPixels;
   plane.x2 = float(t.x[2] - t.x[0]) * kToPixels;
   plane.y2 = float(t.y[2] - t.y[0]) * kToPixels;
-  plane.inv_det = float(double(kSubpixelOne) * kSubpixelOne / double(std::abs(area2)));
+  plane.inv_det = float(kSubpixelOne) * float(kSubpixelOne) / float(std::abs(area2));
   if (state.depth_test) {
     float zp[3];
     plane.fit(v[0]->z, v[1]->z, v[2]->z, zp);
