@@ -26,6 +26,15 @@ bool quick_to_render(const rastrum::scene::Scene& scene) {
     pending.pop_back();
     if (const auto* ifs = std::get_if<IfsShape>(shape)) {
       if (ifs->points > 100'000 || ifs->iterations > 32 || ifs->warmup > 10'000) return false;
+    } else if (const auto* scene3d = std::get_if<Scene3dShape>(shape)) {
+      // Big meshes are slow by request; OBJ files would read whatever path the input names.
+      std::uint64_t triangles = 0;
+      for (const Node3d& node : scene3d->nodes) {
+        if (!node.mesh) continue;
+        if (std::holds_alternative<ObjMesh>(*node.mesh)) return false;
+        triangles += triangle_bound(*node.mesh);
+      }
+      if (triangles > 20'000) return false;
     } else if (const auto* clip = std::get_if<ClipShape>(shape)) {
       for (const Shape& s : clip->shapes)
         pending.push_back(&s);
