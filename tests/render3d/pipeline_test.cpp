@@ -788,6 +788,30 @@ TEST(Renderer, GeometryBehindTheEyeIsClippedAway) {
   EXPECT_GT(renderer.last_stats().fragments, 100u);
 }
 
+TEST(Renderer, TheGlCameraLooksDownMinusZ) {
+  // The notes ask which way the GL camera looks. In eye coordinates the eye sits at the
+  // origin and gluPerspective's volume lies at -far <= z <= -near: the same triangle is
+  // drawn at z = -5 and clipped away at z = +5. gluLookAt therefore maps the direction
+  // centre - eye onto -z.
+  auto fb = r3::Framebuffer::create(32, 32).value();
+  r3::Renderer renderer(1);
+  r3::RenderState s;
+  s.set_viewport_to(32, 32);
+  s.projection = r3::glu_perspective(60, 1, 1, 10).value();
+  for (float z : {-5.0f, 5.0f}) {
+    const float pos[] = {-1, -1, z, 1, -1, z, 0, 1, z};
+    r3::VertexArrays a;
+    a.count = 3;
+    a.positions = {pos, 3, 0};
+    ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, 3, {}}).ok());
+    EXPECT_EQ(renderer.last_stats().fragments > 0, z < 0) << z;
+  }
+  const rastrum::Mat4 view = r3::glu_look_at({3, 2, 1}, {3, 2, -7}, {0, 1, 0}).value();
+  const r3::Vec4 ahead = r3::apply(view, {3, 2, -2, 1});
+  EXPECT_NEAR(ahead.z, -3, 1e-12);
+  EXPECT_NEAR(ahead.x, 0, 1e-12);
+}
+
 TEST(Renderer, PointsAreSquaresCentredAsGlSays) {
   auto fb = r3::Framebuffer::create(16, 16).value();
   r3::Renderer renderer(1);
