@@ -157,10 +157,14 @@ Mesh with_generated_normals(const Mesh& mesh, double crease_angle_deg) {
   for (std::size_t p = 0; p < positions; ++p)
     first[p + 1] += first[p];
   std::vector<std::uint32_t> incident(first[positions]);
+  std::vector<std::size_t> corner_slot(corner_position.size(), 0);  // its face's slot
   {
     std::vector<std::size_t> fill(first.begin(), first.end() - 1);
     for (std::size_t i = 0; i < corner_position.size(); ++i)
-      if (usable[i / 3]) incident[fill[corner_position[i]]++] = std::uint32_t(i / 3);
+      if (usable[i / 3]) {
+        corner_slot[i] = fill[corner_position[i]];
+        incident[fill[corner_position[i]]++] = std::uint32_t(i / 3);
+      }
   }
 
   // Greedy clusters for high-valence positions: each face joins the first cluster whose
@@ -212,11 +216,9 @@ Mesh with_generated_normals(const Mesh& mesh, double crease_angle_deg) {
       return unit_or(sum, {0, 0, 1});
     }
     const std::size_t valence = first[p + 1] - first[p];
-    if (valence > kExactValence) {
-      for (std::size_t k = first[p]; k < first[p + 1]; ++k)
-        if (incident[k] == face)
-          return unit_or(cluster_sum[cluster_first[p] + cluster_of_incident[k]], unit[face]);
-    }
+    if (valence > kExactValence)
+      return unit_or(cluster_sum[cluster_first[p] + cluster_of_incident[corner_slot[corner]]],
+                     unit[face]);
     for (std::size_t k = first[p]; k < first[p + 1]; ++k) {
       const std::uint32_t other = incident[k];
       if (other == face || smooth_everything || dot(unit[face], unit[other]) >= cos_limit)

@@ -705,8 +705,13 @@ TEST(GeneratedNormals, DegenerateFacesAndHighValenceFans) {
     for (std::size_t v = 0; v < out.vertex_count(); ++v)
       EXPECT_GT(normal(out, v).z, 0) << crease;
   }
-  // 180 degrees: the centre is one vertex.
+  // 180 degrees: the centre is one vertex, with the brute-force smooth normal.
   const Mesh smooth = with_generated_normals(fan, 180);
+  const std::optional<V3> centre_normal = brute_force_normal(fan, 0, 0, 180);
+  ASSERT_TRUE(centre_normal.has_value());
+  EXPECT_NEAR(normal(smooth, smooth.indices[0]).x, centre_normal->x, 1e-6);
+  EXPECT_NEAR(normal(smooth, smooth.indices[0]).y, centre_normal->y, 1e-6);
+  EXPECT_NEAR(normal(smooth, smooth.indices[0]).z, centre_normal->z, 1e-6);
   int centres = 0;
   for (std::size_t v = 0; v < smooth.vertex_count(); ++v)
     if (len(position(smooth, v)) == 0) ++centres;
