@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -196,6 +197,10 @@ bool is_integer(double v) {
 // floats or as bytes, not both), texture coordinates 1..4.
 Status check_layout(const r3::VertexArrays& a) {
   if (!a.positions.data) return make_error("MesaRenderer: the arrays have no positions");
+  // GL counts vertices and indices in GLsizei.
+  if (a.count > std::size_t(std::numeric_limits<GLsizei>::max())) {
+    return make_error("MesaRenderer: " + std::to_string(a.count) + " vertices, more than GL takes");
+  }
   if (a.positions.size < 2 || a.positions.size > 4) {
     return make_error("MesaRenderer: position size " + std::to_string(a.positions.size));
   }
@@ -405,6 +410,9 @@ Status MesaRenderer::submit(const r3::VertexArrays& arrays, const r3::DrawCall& 
   } else {
     if (call.first > call.indices.size() || call.count > call.indices.size() - call.first) {
       return make_error("MesaRenderer: index range outside the indices");
+    }
+    if (call.count > std::size_t(std::numeric_limits<GLsizei>::max())) {
+      return make_error("MesaRenderer: more indices than GL takes");
     }
     for (std::size_t k = call.first; k < call.first + call.count; ++k) {
       if (call.indices[k] >= arrays.count) {
