@@ -893,6 +893,7 @@ TEST(Obj, MalformedInputIsAnErrorNamingTheLine) {
   // Windows and old Mac line ends count lines the same.
   expect_error("v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 5\r\n", ":4:");
   expect_error("v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 5\r", ":4:");
+  EXPECT_FALSE(load_obj(testing::TempDir()).ok());  // a directory
   Result<Mesh> missing = load_obj("no/such/file.obj");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("no/such/file.obj"), std::string::npos);
