@@ -8,6 +8,7 @@
 #include "rastrum/fractal/dimension.hpp"
 #include "rastrum/fractal/ifs.hpp"
 #include "rastrum/fractal/render.hpp"
+#include "rastrum/render3d/transform3d.hpp"
 
 #include <algorithm>
 #include <array>
@@ -788,6 +789,98 @@ void panel_fractals(std::vector<Shape>& shapes, const PixelRect& area) {
   }
 }
 
+// --- (l) 3D: the fixed-function pipeline, lit ------------------------------------------
+
+render3d::Material material(RgbaF ambient, RgbaF diffuse, RgbaF specular, double shininess) {
+  render3d::Material m;
+  m.ambient = ambient;
+  m.diffuse = diffuse;
+  m.specular = specular;
+  m.shininess = shininess;
+  return m;
+}
+
+Node3d mesh_node(MeshSpec mesh, const Mat4& transform, const render3d::Material& front) {
+  Node3d n;
+  n.mesh = std::move(mesh);
+  n.transform = transform;
+  n.front = front;
+  n.back = front;
+  return n;
+}
+
+// A white key light from the upper left and a warm spot light from the upper right.
+std::vector<Light3d> showcase_lights() {
+  Light3d key;
+  key.direction = {0.5, -0.6, -0.6};
+  key.diffuse = {0.8f, 0.8f, 0.8f, 1};
+  key.specular = {1, 1, 1, 1};
+  Light3d spot;
+  spot.type = LightType::spot;
+  spot.position = {2.2, 2.6, 2.4};
+  spot.spot_direction = {-2.2, -2.8, -2.4};
+  spot.spot_cutoff = 16;
+  spot.spot_exponent = 10;
+  spot.diffuse = {1.0f, 0.6f, 0.25f, 1};
+  spot.specular = {1.0f, 0.7f, 0.4f, 1};
+  return {key, spot};
+}
+
+Scene3dShape scene3d_cell(double x0, double y0, double x1, double y1) {
+  Scene3dShape s;
+  s.whole_canvas = false;
+  s.xmin = std::int64_t(x0);
+  s.ymin = std::int64_t(y0);
+  s.xmax = std::int64_t(x1);
+  s.ymax = std::int64_t(y1);
+  s.background = Rgba8{28, 30, 40, 255};
+  s.camera.fovy_deg = 32;
+  s.camera.eye = {0, 1.4, 5.2};
+  s.camera.center = {0, 0, 0};
+  s.lights = showcase_lights();
+  return s;
+}
+
+void panel_3d(std::vector<Shape>& shapes, const PixelRect& area) {
+  add_card(shapes, area);
+  constexpr int kInset = 16, kGapX = 12, kCells = 4;
+  const int w = int(area.xmax - area.xmin + 1), h = int(area.ymax - area.ymin + 1);
+  const int cell_w = (w - 2 * kInset - (kCells - 1) * kGapX) / kCells;
+  const double y0 = double(area.ymin) + kInset, y1 = double(area.ymin) + h - kInset;
+  auto x0 = [&](int k) { return double(area.xmin) + kInset + k * (cell_w + kGapX); };
+  const Mat4 poles_up = *render3d::gl_rotate(-90, 1, 0, 0);
+  // Flat, Gouraud and Phong shading of one coarse sphere.
+  const render3d::ShadeModel models[] = {render3d::ShadeModel::flat, render3d::ShadeModel::smooth,
+                                         render3d::ShadeModel::phong};
+  for (int k = 0; k < 3; ++k) {
+    Scene3dShape s = scene3d_cell(x0(k), y0, x0(k) + cell_w, y1);
+    s.shading = models[k];
+    s.nodes.push_back(mesh_node(
+        SphereMesh{1.05, 14, 9}, poles_up,
+        material({0.2f, 0.2f, 0.25f, 1}, {0.3f, 0.45f, 0.85f, 1}, {0.8f, 0.8f, 0.8f, 1}, 40)));
+    shapes.emplace_back(std::move(s));
+  }
+  // Materials and two-sided lighting: a brass teapot, a ruby sphere and an open tube whose
+  // inside shows the back material.
+  Scene3dShape s = scene3d_cell(x0(3), y0, x0(3) + cell_w, y1);
+  s.shading = render3d::ShadeModel::phong;
+  s.light_model.two_side = true;
+  s.camera.eye = {0, 1.6, 7.0};
+  s.nodes.push_back(mesh_node(
+      TeapotMesh{0.7, 8}, render3d::gl_translate(-0.15, 0.6, 0),
+      material({0.33f, 0.22f, 0.03f, 1}, {0.78f, 0.57f, 0.11f, 1}, {0.99f, 0.94f, 0.81f, 1}, 28)));
+  s.nodes.push_back(mesh_node(
+      SphereMesh{0.45, 32, 16}, render3d::gl_translate(0.85, -0.8, 0.3),
+      material({0.17f, 0.01f, 0.01f, 1}, {0.61f, 0.04f, 0.04f, 1}, {0.73f, 0.63f, 0.63f, 1}, 77)));
+  Node3d tube = mesh_node(
+      CylinderMesh{0.38, 0.38, 0.9, 32, 1},
+      render3d::gl_translate(-0.8, -1.15, 0.3) * *render3d::gl_rotate(-60, 1, 0, 0),
+      material({0.1f, 0.1f, 0.1f, 1}, {0.75f, 0.75f, 0.78f, 1}, {0.9f, 0.9f, 0.9f, 1}, 60));
+  tube.back = material({0.05f, 0.15f, 0.08f, 1}, {0.2f, 0.7f, 0.35f, 1}, {0.3f, 0.3f, 0.3f, 1}, 20);
+  s.nodes.push_back(std::move(tube));
+  shapes.emplace_back(std::move(s));
+}
+
 constexpr int kMargin = 24;
 constexpr int kGap = 20;
 constexpr int kTopHeight = 360;
@@ -806,8 +899,11 @@ constexpr int kRow5Top = kRow4Bottom - kGap - 1;
 constexpr int kRow5Bottom = kRow5Top - 360 + 1;
 constexpr int kFractalHeight = 300;
 constexpr int kRow6Top = kRow5Bottom - kGap - 1;
-constexpr int kRow6Bottom = kMargin;
-static_assert(kRow6Top - kRow6Bottom + 1 == kFractalHeight);
+constexpr int kRow6Bottom = kRow6Top - kFractalHeight + 1;
+constexpr int k3dHeight = 300;
+constexpr int kRow7Top = kRow6Bottom - kGap - 1;
+constexpr int kRow7Bottom = kMargin;
+static_assert(kRow7Top - kRow7Bottom + 1 == k3dHeight);
 constexpr int kCol1 = kMargin, kCol2 = kMargin + 320 + kGap, kCol3 = kCol2 + 300 + kGap;
 
 const ShowcasePanel kPanels[] = {
@@ -843,6 +939,10 @@ const ShowcasePanel kPanels[] = {
      "(chaos game), each over its dimension from 1 to 2 (cyan exact, amber box-counted)",
      {kMargin, kRow6Bottom, kShowcaseWidth - kMargin - 1, kRow6Top},
      panel_fractals},
+    {"3D: flat, Gouraud and Phong shading of one sphere under a key light and a spot light; "
+     "brass, ruby and a two-sided open tube (its inside lit with the back material)",
+     {kMargin, kRow7Bottom, kShowcaseWidth - kMargin - 1, kRow7Top},
+     panel_3d},
     {"colour models: HSV, the RGB cube, CMYK plates, equal-ratio and equal-step intensities, "
      "mixing in linear light and in code values",
      {kCol2, kRow5Bottom, kShowcaseWidth - kMargin - 1, kRow5Top},

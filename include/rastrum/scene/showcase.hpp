@@ -13,7 +13,7 @@
 namespace rastrum::scene {
 
 inline constexpr int kShowcaseWidth = 1024;
-inline constexpr int kShowcaseHeight = 2060;
+inline constexpr int kShowcaseHeight = 2380;
 
 struct ShowcasePanel {
   std::string_view name;
