@@ -17,6 +17,7 @@ targets=(
   "clip tests/fuzz/corpus-clip - 2048"
   "png tests/fuzz/corpus-png tests/fuzz/png.dict 4096"
   "ifs tests/fuzz/corpus-ifs tests/fuzz/scene.dict 2048"
+  "obj tests/fuzz/corpus-obj - 4096"
 )
 
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DRASTRUM_FUZZ=ON \

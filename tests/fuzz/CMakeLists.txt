@@ -32,3 +32,9 @@ add_executable(rastrum_fuzz_ifs fuzz_ifs.cpp)
 target_link_libraries(rastrum_fuzz_ifs PRIVATE rastrum::fractal)
 target_link_options(rastrum_fuzz_ifs PRIVATE -fsanitize=fuzzer)
 rastrum_warnings(rastrum_fuzz_ifs)
+
+#   ./build-fuzz/bin/rastrum_fuzz_obj -max_total_time=60 CORPUS_COPY tests/fuzz/corpus-obj
+add_executable(rastrum_fuzz_obj fuzz_obj.cpp)
+target_link_libraries(rastrum_fuzz_obj PRIVATE rastrum::render3d)
+target_link_options(rastrum_fuzz_obj PRIVATE -fsanitize=fuzzer)
+rastrum_warnings(rastrum_fuzz_obj)
