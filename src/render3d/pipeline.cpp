@@ -125,7 +125,7 @@ namespace {
 
 constexpr std::size_t kVertexBlock = 1024;
 constexpr std::size_t kChunkPrimitives = 1024;
-constexpr std::size_t kBatchChunks = 4;
+constexpr std::size_t kBatchChunks = 16;
 
 using V4f = float __attribute__((vector_size(16)));
 

@@ -363,6 +363,14 @@ void setup_triangle(const FragmentState& state, const TileGrid& grid,
                       last_centre(std::max({t.y[0], t.y[1], t.y[2]}))};
   t.box = intersect(box, state.bounds);
   if (t.box.empty()) return;
+  // Most triangles of a finely tessellated mesh are about a pixel big, and many hold no
+  // pixel centre at all: find those here, before any plane is set up or binned.
+  if ((t.box.xmax - t.box.xmin + 1) * (t.box.ymax - t.box.ymin + 1) <= 4) {
+    bool any = false;
+    edge_spans(triangle_edges(t.x, t.y), t.box.ymin, t.box.ymax, t.box.xmin, t.box.xmax,
+               [&](std::int64_t, std::int64_t, std::int64_t) { any = true; });
+    if (!any) return;
+  }
   t.back_facing = back_facing;
   t.flat = flat;
   constexpr float kToPixels = 1.0f / kSubpixelOne;
