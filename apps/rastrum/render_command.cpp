@@ -20,6 +20,7 @@ namespace {
 struct RenderArgs {
   std::string scene;
   std::string output;
+  int threads = 0;
 };
 
 constexpr const char* kShowcaseOutput = "showcase.png";
@@ -83,6 +84,7 @@ int run_render(const RenderArgs& args) {
   ProgressBar bar("rendering");
   scene::RenderOptions options;
   options.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
+  options.threads = args.threads;
   auto image = scene::render_scene(scene, options);
   bar.finish();
   if (!image) return fail(kExitFailure, "rastrum: cannot render: " + image.error().message);
@@ -108,10 +110,16 @@ Command add_render_command(CLI::App& program) {
                   "Output PNG, '-' for standard output. Default: SCENE with .json replaced "
                   "by .png (beside it); standard output when SCENE is '-'")
       ->type_name("OUT.png");
+  app->add_option("--threads", args->threads,
+                  "Threads of the 3D renderer (scene3d shapes; default 0: every core); the "
+                  "same bytes for any number")
+      ->check(CLI::Range(0, 1024))
+      ->type_name("N");
   app->footer(
       "Scene defaults: canvas background \"#000000\"; shape color \"#ffffff\"; line and\n"
       "polyline algorithm \"midpoint\"; polyline closed false; polygon fill_rule\n"
-      "\"even-odd\", algorithm \"scanline\". Unknown keys are errors.\n\n"
+      "\"even-odd\", algorithm \"scanline\". Unknown keys are errors. 3D: the\n"
+      "\"scene3d\" shape (camera, lights, materials, a node hierarchy of meshes).\n\n"
       "Exit status: 0 success; 2 invalid scene or usage (one line on standard error,\n"
       "starting with the scene's name); 1 any other failure, such as an unwritable\n"
       "output. On error nothing is written: an existing output file is kept.");

@@ -219,3 +219,21 @@ TEST_F(Cli, EmptyStandardInputIsAnInputError) {
 }
 
 }  // namespace
+
+TEST_F(Cli, ThreeDSceneIsTheSameBytesForAnyThreadCount) {
+  write_text(path("lit.json"), R"({"canvas": {"width": 96, "height": 64},
+    "shapes": [{"type": "scene3d", "camera": {"eye": [0, 1, 4]},
+                "nodes": [{"mesh": {"shape": "teapot", "size": 1}}]}]})");
+  std::vector<std::string> bytes;
+  for (const char* n : {"1", "2", "3"}) {
+    const std::string out = std::string("lit-") + n + ".png";
+    const Outcome r = run_program("render lit.json -o " + out + " --threads " + n);
+    ASSERT_EQ(r.status, 0) << r.err;
+    bytes.push_back(read_text(path(out)));
+  }
+  EXPECT_EQ(bytes[0], bytes[1]);
+  EXPECT_EQ(bytes[0], bytes[2]);
+  const Outcome bad = run_program("render lit.json --threads -2");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--threads"), std::string::npos) << bad.err;
+}
