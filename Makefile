@@ -26,6 +26,7 @@ build-asan: deps
 test: build build-asan
 	ctest --test-dir build --output-on-failure -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
 	  ctest --test-dir build-asan --output-on-failure -j $(JOBS) -E '^install_consumer$$'
 	$(MAKE) fuzz
 

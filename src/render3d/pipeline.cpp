@@ -413,7 +413,16 @@ void Renderer::Impl::transform_block(std::size_t begin, std::size_t end, Scratch
   const RgbaF cc = s.current_color;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t v = begin + k;
-    if (!used.empty() && !used[v]) continue;
+    if (!used.empty() && !used[v]) {
+      // A vertex no index uses is still lit with its block (nothing reads the result):
+      // give it a finite position so that it takes the cheap path.
+      const float placeholder[4] = {0, 0, 0, 1};
+      std::copy(placeholder, placeholder + 4, &sc.eye[k * 4]);
+      sc.normals[k * 3] = 0;
+      sc.normals[k * 3 + 1] = 0;
+      sc.normals[k * 3 + 2] = 1;
+      continue;
+    }
     float pos[4] = {0, 0, 0, 1};
     const float* p = element(a.positions.data, a.positions.size, a.positions.stride, v);
     for (int c = 0; c < a.positions.size; ++c)
@@ -475,8 +484,6 @@ void Renderer::Impl::transform_block(std::size_t begin, std::size_t end, Scratch
     }
   }
   if (lit) {
-    // Unused vertices of the block are lit too, from whatever their scratch slots hold;
-    // nothing reads their results.
     sc.primary.resize(n * 4);
     const bool sep = s.light.model.separate_specular;
     sc.secondary.resize(sep ? n * 4 : 0);

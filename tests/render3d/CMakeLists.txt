@@ -5,9 +5,5 @@ rastrum_test(render3d_mesh_tests SOURCES mesh_test.cpp LIBS rastrum::render3d)
 target_compile_definitions(render3d_mesh_tests
   PRIVATE RASTRUM_MESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 rastrum_test(render3d_pipeline_tests SOURCES pipeline_test.cpp LIBS rastrum::render3d)
-# Against Mesa: the Mesa side needs render3d's lighting (RenderState's defaults), the
-# comparisons its pipeline (see tests/support/CMakeLists.txt).
-get_target_property(RASTRUM_RENDER3D_SOURCES rastrum_render3d SOURCES)
-if("lighting.cpp" IN_LIST RASTRUM_RENDER3D_SOURCES)
-  rastrum_test(render3d_mesa_tests SOURCES mesa_compare_test.cpp LIBS rastrum_mesa_reference)
-endif()
+# Against Mesa (OSMesa with llvmpipe and softpipe, see tests/support/CMakeLists.txt).
+rastrum_test(render3d_mesa_tests SOURCES mesa_compare_test.cpp LIBS rastrum_mesa_reference)
