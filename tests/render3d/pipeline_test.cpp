@@ -812,6 +812,110 @@ TEST(Renderer, TheGlCameraLooksDownMinusZ) {
   EXPECT_NEAR(ahead.x, 0, 1e-12);
 }
 
+TEST(Renderer, StripsFansAndQuadStripsCoverWhatTheirTrianglesCover) {
+  // The same region as a triangle strip, a quad strip, a fan and independent triangles:
+  // the same pixels, each written once, and every strip triangle front-facing (culling
+  // back faces removes nothing).
+  const int w = 64, h = 48;
+  std::vector<float> pos;
+  Rng rng{91};
+  for (int k = 0; k <= 8; ++k) {
+    pos.push_back(float(k * 8 + rng.uniform(-2, 2)));
+    pos.push_back(float(4 + rng.uniform(-2, 2)));
+    pos.push_back(float(k * 8 + rng.uniform(-2, 2)));
+    pos.push_back(float(40 + rng.uniform(-2, 2)));
+  }
+  // Strip order: bottom, top, bottom, top ... is counter-clockwise for the first triangle.
+  std::vector<std::uint32_t> triangles;
+  for (std::uint32_t k = 0; k + 2 < 18; ++k) {
+    if (k % 2 == 0) {
+      triangles.insert(triangles.end(), {k, k + 2, k + 1});
+    } else {
+      triangles.insert(triangles.end(), {k, k + 1, k + 2});
+    }
+  }
+  // The strip's vertices 0, 2, 4, ... run along the bottom: reversed bottom then top is a
+  // strip with the opposite winding; cull = back then removes everything.
+  auto draw = [&](r3::Primitive mode, std::span<const std::uint32_t> indices, bool cull) {
+    auto fb = r3::Framebuffer::create(w, h).value();
+    fb.clear_color({0, 0, 0, 0});
+    r3::Renderer renderer(2);
+    r3::RenderState s = window_state(w, h);
+    s.cull = cull;
+    s.front_face = r3::FrontFace::cw;  // bottom, top, bottom ... turns clockwise here
+    r3::VertexArrays a;
+    a.count = pos.size() / 2;
+    a.positions = {pos.data(), 2, 0};
+    const std::size_t n = indices.empty() ? a.count : indices.size();
+    EXPECT_TRUE(renderer.draw(fb, s, a, {mode, 0, n, indices}).ok());
+    return std::pair{fb.color(), renderer.last_stats()};
+  };
+  const auto [strip, strip_stats] = draw(r3::Primitive::triangle_strip, {}, true);
+  const auto [quads, quad_stats] = draw(r3::Primitive::quad_strip, {}, true);
+  const auto [tris, tri_stats] = draw(r3::Primitive::triangles, triangles, false);
+  EXPECT_EQ(strip_stats.culled, 0u);
+  EXPECT_EQ(quad_stats.culled, 0u);
+  EXPECT_EQ(strip, tris);
+  EXPECT_EQ(quads, tris);
+  std::uint64_t covered = 0;
+  for (Rgba8 p : tris.pixels())
+    covered += p.a != 0;
+  EXPECT_EQ(strip_stats.fragments, covered);
+  EXPECT_EQ(quad_stats.fragments, covered);
+  EXPECT_GT(covered, 1500u);
+  // A fan around the first vertex of a convex polygon covers the polygon like GL_POLYGON.
+  const float ring[] = {32, 4, 52, 10, 60, 26, 48, 42, 20, 44, 6, 28, 10, 10};
+  auto ring_draw = [&](r3::Primitive mode) {
+    auto fb = r3::Framebuffer::create(w, h).value();
+    fb.clear_color({0, 0, 0, 0});
+    r3::Renderer renderer(1);
+    r3::RenderState s = window_state(w, h);
+    r3::VertexArrays a;
+    a.count = 7;
+    a.positions = {ring, 2, 0};
+    EXPECT_TRUE(renderer.draw(fb, s, a, {mode, 0, 7, {}}).ok());
+    return std::pair{fb.color(), renderer.last_stats().fragments};
+  };
+  const auto [fan, fan_fragments] = ring_draw(r3::Primitive::triangle_fan);
+  const auto [polygon, polygon_fragments] = ring_draw(r3::Primitive::polygon);
+  EXPECT_EQ(fan, polygon);
+  EXPECT_EQ(fan_fragments, polygon_fragments);
+}
+
+TEST(Renderer, NormalizeAndRescaleNormalUndoAUniformScale) {
+  // A lit quad facing the light: under a modelview that scales by 3 the inverse transpose
+  // shrinks its normal to length 1/3, so the diffuse term drops to a third; GL_NORMALIZE
+  // and GL_RESCALE_NORMAL both bring back the unscaled colour.
+  auto render = [](double scale, bool normalize, bool rescale) {
+    auto fb = r3::Framebuffer::create(8, 8).value();
+    r3::Renderer renderer(1);
+    r3::RenderState s;
+    s.set_viewport_to(8, 8);
+    s.modelview = r3::gl_scale(scale, scale, scale);
+    s.projection = r3::gl_ortho(-4, 4, -4, 4, -4, 4).value();
+    s.lighting = true;
+    s.normalize = normalize;
+    s.rescale_normal = rescale;
+    s.light.lights[0].enabled = true;
+    s.light.front.diffuse = {0.3f, 0.3f, 0.3f, 1};
+    s.light.front.ambient = {0, 0, 0, 1};
+    s.light.model.ambient = {0, 0, 0, 1};
+    const float pos[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    const float nrm[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    r3::VertexArrays a;
+    a.count = 4;
+    a.positions = {pos, 3, 0};
+    a.normals = {nrm, 3, 0};
+    EXPECT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::quads, 0, 4, {}}).ok());
+    return fb.color().at(4, 4);
+  };
+  const Rgba8 plain = render(1, false, false);
+  EXPECT_EQ(plain.r, 77);                     // 0.3 x 255, rounded
+  EXPECT_EQ(render(3, false, false).r, 26);  // n . L = 1/3: 0.1 x 255, rounded
+  EXPECT_EQ(render(3, true, false), plain);
+  EXPECT_EQ(render(3, false, true), plain);
+}
+
 TEST(Renderer, PointsAreSquaresCentredAsGlSays) {
   auto fb = r3::Framebuffer::create(16, 16).value();
   r3::Renderer renderer(1);
