@@ -225,7 +225,8 @@ struct Renderer::Impl {
   std::vector<Chunk> chunks;
   std::vector<std::uint64_t> counts;
 
-  struct Scratch {
+  // Each worker's own; aligned so that two workers never share a cache line.
+  struct alignas(64) Scratch {
     std::vector<float> polygon, clipped, clip_scratch;
     std::vector<WindowVertex> window;
     std::vector<const WindowVertex*> wp;
@@ -238,6 +239,8 @@ struct Renderer::Impl {
                   const DrawCall& call) const;
   void prepare(Framebuffer& target, const RenderState& s);
   void transform_block(std::size_t begin, std::size_t end, Scratch& sc);
+  template <int kPositionSize, int kColorKind>
+  void transform_unlit(std::size_t begin, std::size_t end);
   WindowVertex to_window(const float* v) const;
   Rgba8 flat_color(const float* v, bool back) const;
   void triangle_or_polygon(const std::uint32_t* ids, int n, std::uint32_t provoking, Chunk& chunk,
@@ -397,6 +400,54 @@ WindowVertex Renderer::Impl::to_window(const float* v) const {
   return w;
 }
 
+template <int kPositionSize, int kColorKind>
+void Renderer::Impl::transform_unlit(std::size_t begin, std::size_t end) {
+  // kPositionSize 2 or 3 (0: any, read at run time); kColorKind 0 the current colour,
+  // 1 float colours, 2 byte colours (-1: any).
+  const VertexArrays& a = *arrays;
+  const int stride = layout.stride;
+  const int front = layout.front;
+  const RgbaF cc = state->current_color;
+  const int ps = kPositionSize != 0 ? kPositionSize : a.positions.size;
+  const int kind = kColorKind >= 0
+                       ? kColorKind
+                       : (a.colors.data != nullptr ? 1 : (a.colors8.data != nullptr ? 2 : 0));
+  for (std::size_t v = begin; v < end; ++v) {
+    if (!used.empty() && !used[v]) continue;
+    float pos[4] = {0, 0, 0, 1};
+    const float* p = element(a.positions.data, ps, a.positions.stride, v);
+    for (int c = 0; c < ps; ++c)
+      pos[c] = p[c];
+    float* out = &vertices[v * std::size_t(stride)];
+    mul4(mats.mvp, pos, out);
+    float* color = out + front;
+    if (kind == 1) {
+      const float* c = element(a.colors.data, a.colors.size, a.colors.stride, v);
+      color[3] = 1;
+      for (int i = 0; i < a.colors.size; ++i)
+        color[i] = std::clamp(c[i], 0.0f, 1.0f);
+    } else if (kind == 2) {
+      const std::uint8_t* c = element(a.colors8.data, a.colors8.size, a.colors8.stride, v);
+      color[3] = 1;
+      for (int i = 0; i < a.colors8.size; ++i)
+        color[i] = float(c[i]) * (1.0f / 255.0f);
+    } else {
+      color[0] = std::clamp(cc.r, 0.0f, 1.0f);
+      color[1] = std::clamp(cc.g, 0.0f, 1.0f);
+      color[2] = std::clamp(cc.b, 0.0f, 1.0f);
+      color[3] = std::clamp(cc.a, 0.0f, 1.0f);
+    }
+    // Only the view volume's planes here (user planes take the general path).
+    const float x = out[0], y = out[1], z = out[2], w = out[3];
+    const PlaneMask code = PlaneMask(!(w + x >= 0)) | PlaneMask(!(w - x >= 0)) << 1 |
+                           PlaneMask(!(w + y >= 0)) << 2 | PlaneMask(!(w - y >= 0)) << 3 |
+                           PlaneMask(!(w + z >= 0) || !(w > 0)) << 4 |
+                           PlaneMask(!(w - z >= 0)) << 5;
+    codes[v] = code;
+    if (code == 0) window[v] = to_window(out);
+  }
+}
+
 void Renderer::Impl::transform_block(std::size_t begin, std::size_t end, Scratch& sc) {
   const RenderState& s = *state;
   const VertexArrays& a = *arrays;
@@ -406,6 +457,24 @@ void Renderer::Impl::transform_block(std::size_t begin, std::size_t end, Scratch
   const bool need_eye = lit || phong || l.user_count > 0;
   const bool need_normal = lit || phong;
   const bool use_color_material = s.light.color_material;
+  if (!need_eye && !need_normal) {
+    // Unlit, no user planes (flat or Gouraud colours as given): the branches on the
+    // arrays' kinds are taken once per block, not per vertex.
+    const int ps = a.positions.size;
+    const int kind = a.colors.data != nullptr ? 1 : (a.colors8.data != nullptr ? 2 : 0);
+    if (ps == 2 && kind == 2) {
+      transform_unlit<2, 2>(begin, end);
+    } else if (ps == 3 && kind == 0) {
+      transform_unlit<3, 0>(begin, end);
+    } else if (ps == 3 && kind == 1) {
+      transform_unlit<3, 1>(begin, end);
+    } else if (ps == 3 && kind == 2) {
+      transform_unlit<3, 2>(begin, end);
+    } else {
+      transform_unlit<0, -1>(begin, end);
+    }
+    return;
+  }
   const std::size_t n = end - begin;
   sc.eye.resize(n * 4);
   sc.normals.resize(n * 3);
@@ -541,9 +610,17 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
   }
   const float* verts = nullptr;  // clipped vertex records, when clipping happened
   int count = n;
-  sc.wp.resize(std::size_t(std::max(n, 3) + detail::kFrustumPlanes + detail::kMaxUserPlanes));
-  sc.vp.resize(sc.wp.size());
-  const WindowVertex** wp = sc.wp.data();
+  // Vertex pointers: on the stack for triangles and quads (plus what clipping adds), in
+  // the worker's scratch for larger polygons.
+  constexpr int kLocal = 4 + detail::kFrustumPlanes + detail::kMaxUserPlanes;
+  const int capacity = n + detail::kFrustumPlanes + detail::kMaxUserPlanes;
+  const WindowVertex* local_wp[kLocal];
+  const float* local_vp[kLocal];
+  if (capacity > kLocal) {
+    sc.wp.resize(std::size_t(capacity));
+    sc.vp.resize(std::size_t(capacity));
+  }
+  const WindowVertex** wp = capacity > kLocal ? sc.wp.data() : local_wp;
   if (any == 0) {
     for (int k = 0; k < n; ++k)
       wp[k] = &window[ids[k]];
@@ -593,7 +670,7 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
   const int offset = (back && layout.back >= 0) ? layout.back : layout.front;
   const float* prov = &vertices[std::size_t(provoking) * std::size_t(stride)];
   const Rgba8 flat = fragment.shade == ShadeModel::flat ? flat_color(prov, back) : Rgba8{};
-  const float** vp = sc.vp.data();
+  const float** vp = capacity > kLocal ? sc.vp.data() : local_vp;
   for (int k = 0; k < count; ++k) {
     vp[k] = (verts != nullptr ? verts + std::size_t(k) * std::size_t(stride)
                               : &vertices[std::size_t(ids[k]) * std::size_t(stride)]) +
@@ -755,7 +832,7 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
     m.pool.run(batch, [&](std::size_t c, int worker) {
       Chunk& chunk = m.chunks[c];
       Impl::Scratch& sc = m.scratch[std::size_t(worker)];
-      DrawStats& st = chunk_stats[c];
+      DrawStats st;  // local: one write to the shared array at the end, no false sharing
       const std::size_t p0 = (first_chunk + c) * kChunkPrimitives;
       const std::size_t p1 = std::min(primitives, p0 + kChunkPrimitives);
       std::uint32_t ids[4];
@@ -817,6 +894,11 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
           }
         }
       }
+      DrawStats& total = chunk_stats[c];
+      total.primitives += st.primitives;
+      total.clipped += st.clipped;
+      total.culled += st.culled;
+      total.triangles_rasterized += st.triangles_rasterized;
     });
     tile_list.clear();
     for (std::size_t c = 0; c < batch; ++c) {

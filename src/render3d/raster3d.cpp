@@ -95,22 +95,15 @@ Rgba8 lit_fragment(const FragmentState& s, const float* v, bool back) {
           to_unorm8(c.primary.b + c.secondary.b), to_unorm8(c.primary.a)};
 }
 
-// A small flat triangle filled eight pixels at a time (see raster_triangle).
-struct SmallFill {
-  std::int32_t f[3], a[3], b[3];  // edge functions at the first pixel; steps in x and y
-  std::uint32_t* row;
-  std::size_t stride;
-  int groups, rows;
-  std::uint32_t color;
-};
-
-template <class V>
+template <class V, int kLanes>
 [[gnu::always_inline]] inline std::uint64_t fill_small_body(const SmallFill& job) {
-  const V lane{0, 1, 2, 3, 4, 5, 6, 7};
+  V lane{};
+  for (int k = 0; k < kLanes; ++k)
+    lane[k] = k;
   V f[3], step[3];
   for (int k = 0; k < 3; ++k) {
     f[k] = job.f[k] + job.a[k] * lane;
-    step[k] = V{} + 8 * job.a[k];
+    step[k] = V{} + kLanes * job.a[k];
   }
   const V color = V{} + std::int32_t(job.color);
   V outside_count{};
@@ -120,9 +113,9 @@ template <class V>
     for (int g = 0; g < job.groups; ++g) {
       const V outside = (g0 | g1 | g2) >> 31;  // all ones where outside
       V old;
-      std::memcpy(&old, row + 8 * g, sizeof old);
+      std::memcpy(&old, row + kLanes * g, sizeof old);
       const V out = (old & outside) | (color & ~outside);
-      std::memcpy(row + 8 * g, &out, sizeof out);
+      std::memcpy(row + kLanes * g, &out, sizeof out);
       outside_count += outside;
       g0 += step[0];
       g1 += step[1];
@@ -131,30 +124,40 @@ template <class V>
     for (int k = 0; k < 3; ++k)
       f[k] += job.b[k];
   }
-  std::int64_t written = std::int64_t(job.rows) * job.groups * 8;
-  for (int k = 0; k < 8; ++k)
+  std::int64_t written = std::int64_t(job.rows) * job.groups * kLanes;
+  for (int k = 0; k < kLanes; ++k)
     written += outside_count[k];
   return std::uint64_t(written);
 }
 
 using V8i = std::int32_t __attribute__((vector_size(32)));
+using V16i = std::int32_t __attribute__((vector_size(64)));
 
 #if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target("avx512f")]] std::uint64_t fill_small_avx512(const SmallFill& job) {
+  return fill_small_body<V16i, 16>(job);
+}
 [[gnu::target("avx2")]] std::uint64_t fill_small_avx2(const SmallFill& job) {
-  return fill_small_body<V8i>(job);
+  return fill_small_body<V8i, 8>(job);
 }
 #endif
 std::uint64_t fill_small_generic(const SmallFill& job) {
-  return fill_small_body<V8i>(job);
+  return fill_small_body<V8i, 8>(job);
 }
 
-std::uint64_t fill_small(const SmallFill& job) {
+}  // namespace
+
+std::vector<SmallFiller> small_fillers() {
+  std::vector<SmallFiller> all;
 #if defined(__x86_64__) && defined(__GNUC__)
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) return fill_small_avx2(job);
+  if (__builtin_cpu_supports("avx512f")) all.push_back({fill_small_avx512, 16});
+  if (__builtin_cpu_supports("avx2")) all.push_back({fill_small_avx2, 8});
 #endif
-  return fill_small_generic(job);
+  all.push_back({fill_small_generic, 8});
+  return all;
 }
+
+namespace {
 
 std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const TriangleRecord& t,
                               PixelRect clip) {
@@ -177,11 +180,14 @@ std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const 
   // coverage, so the compiler vectorises them.
   if (fill_only && t.box.xmax - t.box.xmin < kSmallBox && t.box.ymax - t.box.ymin < kSmallBox) {
     if (r.empty()) return 0;
-    // Eight pixels at a time from a multiple of 8: the extra pixels stay inside the tile
-    // (tiles start at multiples of 64) and fail the edge test because they are outside
-    // the triangle's box, so writing them back unchanged is safe. Only a viewport edge
-    // inside the group needs the pixel-exact loop below.
-    const std::int64_t lo = r.xmin & ~std::int64_t(7), hi = r.xmax | 7;
+    // A group of 8 or 16 pixels at a time (AVX2 or AVX-512) from a multiple of the group:
+    // the extra pixels stay inside the tile (tiles start at multiples of 64) and fail the
+    // edge test because they are outside the triangle's box, so writing them back
+    // unchanged is safe. Only a viewport edge inside the group needs the pixel-exact loop
+    // below.
+    static const SmallFiller filler = small_fillers().front();
+    const std::int64_t group = filler.lanes;
+    const std::int64_t lo = r.xmin & ~(group - 1), hi = r.xmax | (group - 1);
     if (lo >= s.bounds.xmin && hi <= s.bounds.xmax && lo >= clip.xmin && hi <= clip.xmax) {
       SmallFill job;
       for (int k = 0; k < 3; ++k) {
@@ -191,10 +197,10 @@ std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const 
       }
       job.row = words + std::size_t(r.ymin) * width + std::size_t(lo);
       job.stride = width;
-      job.groups = int((hi - lo + 1) / 8);
+      job.groups = int((hi - lo + 1) / group);
       job.rows = int(r.ymax - r.ymin + 1);
       job.color = flat_word;
-      return fill_small(job);
+      return filler.fill(job);
     }
     const std::int64_t n = r.xmax - r.xmin + 1;
     for (std::int64_t j = r.ymin; j <= r.ymax; ++j) {

@@ -72,12 +72,30 @@ void edge_spans(const TriangleEdges& e, std::int64_t j0, std::int64_t j1, std::i
     }
     return;
   }
-  // side: +1 bounds from the left (a > 0), -1 from the right (a < 0), 0 horizontal.
+  // An edge whose function is >= 0 at all four corner centres of the block is >= 0 in all
+  // of it (it is linear): it bounds nothing here and is dropped. One that is < 0 at all
+  // four leaves nothing. Blocks deep inside a large triangle thus fill whole rows.
+  // side: +1 bounds from the left (a > 0), -1 from the right (a < 0), 0 horizontal,
+  // 2 dropped.
   std::array<int, 3> side{};
+  for (int k = 0; k < 3; ++k) {
+    const std::int64_t c00 = e.a[k] * lo + e.b[k] * j0 + e.c[k];
+    const std::int64_t c10 = c00 + e.a[k] * (hi - lo), c01 = c00 + e.b[k] * (j1 - j0);
+    const std::int64_t c11 = c10 + e.b[k] * (j1 - j0);
+    if ((c00 | c10 | c01 | c11) >= 0) {
+      side[k] = 2;
+    } else if (c00 < 0 && c10 < 0 && c01 < 0 && c11 < 0) {
+      return;
+    }
+  }
+  if (side[0] == 2 && side[1] == 2 && side[2] == 2) {
+    for (std::int64_t j = j0; j <= j1; ++j) emit(j, lo, hi);
+    return;
+  }
   std::array<std::int64_t, 3> m{}, q{}, r{}, sq{}, sr{}, g{};
   for (int k = 0; k < 3; ++k) {
     g[k] = e.b[k] * j0 + e.c[k];
-    if (e.a[k] == 0) continue;
+    if (side[k] == 2 || e.a[k] == 0) continue;
     side[k] = e.a[k] > 0 ? 1 : -1;
     m[k] = e.a[k] > 0 ? e.a[k] : -e.a[k];
     q[k] = floor_div(g[k], m[k]);
@@ -89,26 +107,23 @@ void edge_spans(const TriangleEdges& e, std::int64_t j0, std::int64_t j1, std::i
     std::int64_t i0 = lo, i1 = hi;
     bool empty = false;
     for (int k = 0; k < 3; ++k) {
-      if (side[k] > 0) {
+      if (side[k] == 1) {
         i0 = std::max(i0, -q[k]);  // a i + g >= 0  <=>  i >= ceil(-g / a)
-      } else if (side[k] < 0) {
+      } else if (side[k] == -1) {
         i1 = std::min(i1, q[k]);  // i <= floor(g / -a)
-      } else if (g[k] < 0) {
+      } else if (side[k] == 0 && g[k] < 0) {
         empty = true;
       }
     }
     if (!empty && i0 <= i1) emit(j, i0, i1);
     for (int k = 0; k < 3; ++k) {
-      if (side[k] == 0) {
-        g[k] += e.b[k];
-        continue;
-      }
+      g[k] += e.b[k];
+      // Branch-free carry of the remainder into the quotient.
       q[k] += sq[k];
       r[k] += sr[k];
-      if (r[k] >= m[k]) {
-        ++q[k];
-        r[k] -= m[k];
-      }
+      const std::int64_t carry = r[k] >= m[k] && side[k] != 0 && side[k] != 2 ? 1 : 0;
+      q[k] += carry;
+      r[k] -= carry * m[k];
     }
   }
 }

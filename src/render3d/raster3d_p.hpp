@@ -77,7 +77,8 @@ struct PointRecord {
 };
 
 // Records of one chunk of primitives and, per tile, the records touching it in order.
-struct Chunk {
+// Chunks are set up by different workers: aligned so they share no cache line.
+struct alignas(64) Chunk {
   std::vector<TriangleRecord> triangles;
   std::vector<LineRecord> lines;
   std::vector<PointRecord> points;
@@ -121,6 +122,24 @@ void triangle_spans(std::array<std::int32_t, 3> x, std::array<std::int32_t, 3> y
 template <class Emit>
 void line_fragments(std::int32_t xa, std::int32_t ya, std::int32_t xb, std::int32_t yb,
                     PixelRect clip, Emit&& emit);
+
+// A small flat triangle filled a group of pixels at a time (see raster_triangle): edge
+// functions at the first pixel of the first row, their steps per pixel (a) and per row
+// (b), `groups` groups of `lanes` pixels per row.
+struct SmallFill {
+  std::int32_t f[3], a[3], b[3];
+  std::uint32_t* row;
+  std::size_t stride;
+  int groups, rows;
+  std::uint32_t color;
+};
+struct SmallFiller {
+  std::uint64_t (*fill)(const SmallFill&);  // returns the pixels written
+  int lanes;
+};
+// The fill kernels this processor runs, widest first (the renderer uses the first); the
+// portable one is always last. Tests compare them.
+std::vector<SmallFiller> small_fillers();
 
 // 8-bit colour from a float in [0, 1] (clamped), nearest.
 inline std::uint8_t to_unorm8(float v) {

@@ -160,6 +160,61 @@ bool point_in_open_diamond(i128 px, i128 py, i128 cx, i128 cy) {
   return (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy) < (i128(128) << kScale);
 }
 
+TEST(TriangleCoverage, EverySmallFillKernelWritesTheSamePixels) {
+  // The vectorised kernels (AVX-512, AVX2 where the processor has them, and the portable
+  // one) on random small triangles: the same pixels, the same counts, each equal to the
+  // reference edge test.
+  Rng rng{13};
+  const std::vector<d::SmallFiller> kernels = d::small_fillers();
+  EXPECT_GE(kernels.size(), 1u);
+  for (int t = 0; t < 3000; ++t) {
+    std::array<std::int64_t, 3> x{}, y{};
+    for (int k = 0; k < 3; ++k) {
+      x[std::size_t(k)] = 256 * 8 + std::int64_t(rng.below(256 * 40));
+      y[std::size_t(k)] = 256 * 4 + std::int64_t(rng.below(256 * 40));
+    }
+    const std::int64_t area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+    if (area == 0) continue;
+    if (area < 0) {
+      std::swap(x[1], x[2]);
+      std::swap(y[1], y[2]);
+    }
+    const d::TriangleEdges e =
+        d::triangle_edges({std::int32_t(x[0]), std::int32_t(x[1]), std::int32_t(x[2])},
+                          {std::int32_t(y[0]), std::int32_t(y[1]), std::int32_t(y[2])});
+    std::vector<std::vector<std::uint32_t>> images;
+    std::vector<std::uint64_t> counts;
+    for (const d::SmallFiller& kernel : kernels) {
+      std::vector<std::uint32_t> image(64 * 64, 0);
+      d::SmallFill job{};
+      for (int k = 0; k < 3; ++k) {
+        job.f[k] = std::int32_t(e.c[k]);  // pixel (0, 0)
+        job.a[k] = std::int32_t(e.a[k]);
+        job.b[k] = std::int32_t(e.b[k]);
+      }
+      job.row = image.data();
+      job.stride = 64;
+      job.groups = 64 / kernel.lanes;
+      job.rows = 64;
+      job.color = 0xffffffffu;
+      counts.push_back(kernel.fill(job));
+      images.push_back(image);
+    }
+    std::uint64_t want = 0;
+    for (int j = 0; j < 64; ++j) {
+      for (int i = 0; i < 64; ++i) {
+        const bool inside = reference_inside(x, y, i, j);
+        want += inside;
+        ASSERT_EQ(images[0][std::size_t(j * 64 + i)] != 0, inside) << t;
+      }
+    }
+    for (std::size_t k = 0; k < kernels.size(); ++k) {
+      ASSERT_EQ(images[k], images[0]) << "kernel " << k << " triangle " << t;
+      ASSERT_EQ(counts[k], want) << "kernel " << k << " triangle " << t;
+    }
+  }
+}
+
 TEST(LineRasterization, DiamondExitRuleMatchesExactOracle) {
   Rng rng{5};
   const PixelRect clip{0, 0, 31, 31};
@@ -910,7 +965,7 @@ TEST(Renderer, NormalizeAndRescaleNormalUndoAUniformScale) {
     return fb.color().at(4, 4);
   };
   const Rgba8 plain = render(1, false, false);
-  EXPECT_EQ(plain.r, 77);                     // 0.3 x 255, rounded
+  EXPECT_EQ(plain.r, 77);                    // 0.3 x 255, rounded
   EXPECT_EQ(render(3, false, false).r, 26);  // n . L = 1/3: 0.1 x 255, rounded
   EXPECT_EQ(render(3, true, false), plain);
   EXPECT_EQ(render(3, false, true), plain);

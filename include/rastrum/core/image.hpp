@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "rastrum/core/aligned_allocator.hpp"
 #include "rastrum/core/color.hpp"
 #include "rastrum/core/result.hpp"
 
@@ -59,7 +60,8 @@ class Image {
   }
   int width_ = 0;
   int height_ = 0;
-  std::vector<Rgba8> pixels_;
+  // Cache-line aligned: the 3D renderer's tiles write disjoint 256-byte runs of rows.
+  std::vector<Rgba8, CacheAlignedAllocator<Rgba8>> pixels_;
 };
 
 // Writes one pixel: opaque colours replace, others blend "source over".

@@ -22,6 +22,7 @@
 #include <span>
 #include <vector>
 
+#include "rastrum/core/aligned_allocator.hpp"
 #include "rastrum/core/color.hpp"
 #include "rastrum/core/image.hpp"
 #include "rastrum/core/result.hpp"
@@ -153,7 +154,7 @@ class Framebuffer {
 
  private:
   Image color_;
-  std::vector<std::uint32_t> depth_;
+  std::vector<std::uint32_t, CacheAlignedAllocator<std::uint32_t>> depth_;
 };
 
 // A draw call: glDrawArrays (no indices: vertices first .. first + count - 1) or
