@@ -677,13 +677,12 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
             offset;
   }
   const int varyings = fragment.shade == ShadeModel::flat ? 0 : layout.varyings;
-  const std::size_t before = chunk.triangles.size();
   for (int k = 1; k + 1 < count; ++k) {
     const WindowVertex* tv[3] = {wp[0], wp[k], wp[k + 1]};
     const float* tvar[3] = {vp[0], vp[k], vp[k + 1]};
-    detail::setup_triangle(fragment, grid, tv, tvar, varyings, back, flat, chunk);
+    st.triangles_rasterized +=
+        detail::setup_triangle(fragment, grid, tv, tvar, varyings, back, flat, chunk) ? 1 : 0;
   }
-  st.triangles_rasterized += chunk.triangles.size() - before;
 }
 
 void Renderer::Impl::line(std::uint32_t a, std::uint32_t b, std::uint32_t provoking, Chunk& chunk,

@@ -159,6 +159,30 @@ std::vector<SmallFiller> small_fillers() {
 
 namespace {
 
+// The colour of a smooth or Phong fragment at (fx, fy) from the reference point: the
+// planes of the attributes (divided by w, with the plane of 1/w first, when perspective).
+// The one evaluation both the tile rasterizer and setup's one-pixel path use.
+inline Rgba8 shade_fragment(const FragmentState& s, const float* planes, int n, bool perspective,
+                            bool back_facing, float fx, float fy) {
+  float values[16];
+  int first = 0;
+  float scale = 1;
+  if (perspective) {
+    scale = 1.0f / (planes[0] + planes[1] * fx + planes[2] * fy);
+    first = 1;
+  }
+  for (int k = first; k < n; ++k) {
+    const float* p = planes + 3 * k;
+    values[k - first] = (p[0] + p[1] * fx + p[2] * fy) * scale;
+  }
+  if (s.shade == ShadeModel::phong) return lit_fragment(s, values, back_facing);
+  if (s.secondary) {
+    return {to_unorm8(values[0] + values[4]), to_unorm8(values[1] + values[5]),
+            to_unorm8(values[2] + values[6]), to_unorm8(values[3])};
+  }
+  return {to_unorm8(values[0]), to_unorm8(values[1]), to_unorm8(values[2]), to_unorm8(values[3])};
+}
+
 std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const TriangleRecord& t,
                               PixelRect clip) {
   Image& image = s.target->color();
@@ -230,7 +254,6 @@ std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const 
                });
     return written;
   }
-  float values[16];
   edge_spans(e, r.ymin, r.ymax, r.xmin, r.xmax,
              [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
                const float fy = float(j) + 0.5f - t.oy;
@@ -245,25 +268,7 @@ std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const 
                    row[i] = t.flat;
                    continue;
                  }
-                 int first = 0;
-                 float scale = 1;
-                 if (t.perspective) {
-                   scale = 1.0f / (planes[0] + planes[1] * fx + planes[2] * fy);
-                   first = 1;
-                 }
-                 for (int k = first; k < n; ++k) {
-                   const float* p = planes + 3 * k;
-                   values[k - first] = (p[0] + p[1] * fx + p[2] * fy) * scale;
-                 }
-                 if (s.shade == ShadeModel::phong) {
-                   row[i] = lit_fragment(s, values, t.back_facing);
-                 } else if (s.secondary) {
-                   row[i] = {to_unorm8(values[0] + values[4]), to_unorm8(values[1] + values[5]),
-                             to_unorm8(values[2] + values[6]), to_unorm8(values[3])};
-                 } else {
-                   row[i] = {to_unorm8(values[0]), to_unorm8(values[1]), to_unorm8(values[2]),
-                             to_unorm8(values[3])};
-                 }
+                 row[i] = shade_fragment(s, planes, n, t.perspective, t.back_facing, fx, fy);
                }
              });
   return written;
@@ -343,7 +348,7 @@ std::uint64_t raster_point(const FragmentState& s, const PointRecord& p, PixelRe
 
 }  // namespace
 
-void setup_triangle(const FragmentState& state, const TileGrid& grid,
+bool setup_triangle(const FragmentState& state, const TileGrid& grid,
                     const WindowVertex* const (&vertices)[3], const float* const (&varyings)[3],
                     int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk) {
   const WindowVertex& a = *vertices[0];
@@ -351,7 +356,7 @@ void setup_triangle(const FragmentState& state, const TileGrid& grid,
   const WindowVertex& c = *vertices[2];
   const std::int64_t area2 = (std::int64_t(b.x) - a.x) * (std::int64_t(c.y) - a.y) -
                              (std::int64_t(c.x) - a.x) * (std::int64_t(b.y) - a.y);
-  if (area2 == 0) return;
+  if (area2 == 0) return false;
   const WindowVertex* v[3] = {&a, &b, &c};
   const float* var[3] = {varyings[0], varyings[1], varyings[2]};
   if (area2 < 0) {
@@ -368,14 +373,24 @@ void setup_triangle(const FragmentState& state, const TileGrid& grid,
                       last_centre(std::max({t.x[0], t.x[1], t.x[2]})),
                       last_centre(std::max({t.y[0], t.y[1], t.y[2]}))};
   t.box = intersect(box, state.bounds);
-  if (t.box.empty()) return;
-  // Most triangles of a finely tessellated mesh are about a pixel big, and many hold no
-  // pixel centre at all: find those here, before any plane is set up or binned.
+  if (t.box.empty()) return false;
+  // Most triangles of a finely tessellated mesh are about a pixel big: one whose box holds
+  // at most four pixels is finished here. Those of its pixels whose centres are inside
+  // (often none) become one-pixel fragments carrying depth and colour, computed from the
+  // same planes and by the same expressions the tile rasterizer would use.
+  std::int64_t tiny[4][2];
+  int tiny_count = -1;
   if ((t.box.xmax - t.box.xmin + 1) * (t.box.ymax - t.box.ymin + 1) <= 4) {
-    bool any = false;
+    tiny_count = 0;
     edge_spans(triangle_edges(t.x, t.y), t.box.ymin, t.box.ymax, t.box.xmin, t.box.xmax,
-               [&](std::int64_t, std::int64_t, std::int64_t) { any = true; });
-    if (!any) return;
+               [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
+                 for (std::int64_t i = i0; i <= i1 && tiny_count < 4; ++i) {
+                   tiny[tiny_count][0] = i;
+                   tiny[tiny_count][1] = j;
+                   ++tiny_count;
+                 }
+               });
+    if (tiny_count == 0) return false;
   }
   t.back_facing = back_facing;
   t.flat = flat;
@@ -413,9 +428,29 @@ void setup_triangle(const FragmentState& state, const TileGrid& grid,
       }
     }
   }
+  if (tiny_count > 0) {
+    const float* planes = chunk.pool.data() + t.planes;
+    for (int k = 0; k < tiny_count; ++k) {
+      const float fx = float(tiny[k][0]) + 0.5f - t.ox;
+      const float fy = float(tiny[k][1]) + 0.5f - t.oy;
+      PointRecord p;
+      p.square = {tiny[k][0], tiny[k][1], tiny[k][0], tiny[k][1]};
+      p.z = t.z0 + t.dzdx * fx + t.dzdy * fy;
+      p.color =
+          state.shade == ShadeModel::flat
+              ? t.flat
+              : shade_fragment(state, planes, t.plane_count, t.perspective, t.back_facing, fx, fy);
+      const std::uint32_t point = std::uint32_t(chunk.points.size());
+      chunk.points.push_back(p);
+      bin(grid, p.square, kPointRecord << 30 | point, chunk);
+    }
+    chunk.pool.resize(t.planes);  // the planes served their purpose
+    return true;
+  }
   const std::uint32_t index = std::uint32_t(chunk.triangles.size());
   chunk.triangles.push_back(t);
   bin(grid, t.box, kTriangleRecord << 30 | index, chunk);
+  return true;
 }
 
 void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,

@@ -98,7 +98,8 @@ struct TileGrid {
 // Setup: fills a record (colours resolved for the primitive's facing by the caller) and
 // bins it into the tiles its box touches. `varyings` values per vertex: smooth shading
 // interpolates `count` of them. flat: colour already resolved in `flat`.
-void setup_triangle(const FragmentState& state, const TileGrid& grid,
+// setup_triangle returns whether anything of the triangle can reach a pixel.
+bool setup_triangle(const FragmentState& state, const TileGrid& grid,
                     const WindowVertex* const (&vertices)[3], const float* const (&varyings)[3],
                     int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk);
 void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,

@@ -172,7 +172,8 @@ struct DrawStats {
   std::uint64_t primitives = 0;            // points, lines or triangles assembled
   std::uint64_t clipped = 0;               // primitives that needed clipping
   std::uint64_t culled = 0;                // culled by facing or zero area
-  std::uint64_t triangles_rasterized = 0;  // triangles after clipping that reached tiles
+  std::uint64_t triangles_rasterized = 0;  // triangles after clipping that hold a pixel centre
+                                           // or may (their box is not tiny)
   std::uint64_t fragments = 0;             // fragments that passed every test and were written
 };
 
