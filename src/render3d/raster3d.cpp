@@ -18,8 +18,10 @@ PixelRect tile_rect(const TileGrid& grid, int tile) {
 }
 
 void bin(const TileGrid& grid, PixelRect box, std::uint32_t entry, Chunk& chunk) {
-  const int tx0 = int(box.xmin / kTileSize), tx1 = int(box.xmax / kTileSize);
-  const int ty0 = int(box.ymin / kTileSize), ty1 = int(box.ymax / kTileSize);
+  // Boxes are inside the framebuffer (non-negative), so shifts divide by the tile size.
+  static_assert(kTileSize == 64);
+  const int tx0 = int(box.xmin >> 6), tx1 = int(box.xmax >> 6);
+  const int ty0 = int(box.ymin >> 6), ty1 = int(box.ymax >> 6);
   for (int ty = ty0; ty <= ty1; ++ty) {
     for (int tx = tx0; tx <= tx1; ++tx) {
       const int tile = ty * grid.columns + tx;
@@ -397,6 +399,14 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid,
   constexpr float kToPixels = 1.0f / kSubpixelOne;
   t.ox = float(t.x[0]) * kToPixels;
   t.oy = float(t.y[0]) * kToPixels;
+  const bool needs_planes =
+      state.depth_test || (state.shade != ShadeModel::flat && varying_count > 0);
+  if (!needs_planes && tiny_count < 0) {  // flat without depth: coverage is all there is
+    const std::uint32_t index = std::uint32_t(chunk.triangles.size());
+    chunk.triangles.push_back(t);
+    bin(grid, t.box, kTriangleRecord << 30 | index, chunk);
+    return true;
+  }
   PlaneSetup plane;
   plane.x1 = float(t.x[1] - t.x[0]) * kToPixels;
   plane.y1 = float(t.y[1] - t.y[0]) * kToPixels;
