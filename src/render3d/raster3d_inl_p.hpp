@@ -89,7 +89,8 @@ void edge_spans(const TriangleEdges& e, std::int64_t j0, std::int64_t j1, std::i
     }
   }
   if (side[0] == 2 && side[1] == 2 && side[2] == 2) {
-    for (std::int64_t j = j0; j <= j1; ++j) emit(j, lo, hi);
+    for (std::int64_t j = j0; j <= j1; ++j)
+      emit(j, lo, hi);
     return;
   }
   std::array<std::int64_t, 3> m{}, q{}, r{}, sq{}, sr{}, g{};
