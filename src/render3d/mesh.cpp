@@ -1,6 +1,8 @@
 // Mesh invariants and per-vertex normals generated from faces with a crease angle.
 #include "rastrum/render3d/mesh.hpp"
 
+#include "rastrum/core/vec.hpp"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -13,25 +15,8 @@
 namespace rastrum::render3d {
 namespace {
 
-struct Vec3 {
-  double x = 0, y = 0, z = 0;
-};
-
-Vec3 operator-(Vec3 a, Vec3 b) {
-  return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-Vec3 operator+(Vec3 a, Vec3 b) {
-  return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-Vec3 cross(Vec3 a, Vec3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double dot(Vec3 a, Vec3 b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-double norm(Vec3 a) {
-  return std::sqrt(dot(a, a));
-}
+// The core's 3D vectors, with its dot, cross and length.
+using Vec3 = Vec3d;
 
 Vec3 position_of(const Mesh& mesh, std::uint32_t vertex) {
   const float* p = &mesh.positions[3 * std::size_t(vertex)];
@@ -77,9 +62,9 @@ constexpr std::size_t kExactValence = 128;
 constexpr std::size_t kMaxClusters = 64;
 
 Vec3 unit_or(Vec3 v, Vec3 fallback) {
-  const double length = norm(v);
-  if (!(length > 0) || !std::isfinite(length)) return fallback;
-  return {v.x / length, v.y / length, v.z / length};
+  const double magnitude = length(v);
+  if (!(magnitude > 0) || !std::isfinite(magnitude)) return fallback;
+  return {v.x / magnitude, v.y / magnitude, v.z / magnitude};
 }
 
 }  // namespace
@@ -134,10 +119,10 @@ Mesh with_generated_normals(const Mesh& mesh, double crease_angle_deg) {
     const Vec3 b = position_of(mesh, mesh.indices[3 * t + 1]);
     const Vec3 c = position_of(mesh, mesh.indices[3 * t + 2]);
     weighted[t] = cross(b - a, c - a);
-    const double length = norm(weighted[t]);
-    if (length > 0 && std::isfinite(length)) {
+    const double magnitude = length(weighted[t]);
+    if (magnitude > 0 && std::isfinite(magnitude)) {
       usable[t] = 1;
-      unit[t] = {weighted[t].x / length, weighted[t].y / length, weighted[t].z / length};
+      unit[t] = {weighted[t].x / magnitude, weighted[t].y / magnitude, weighted[t].z / magnitude};
     }
   }
 
