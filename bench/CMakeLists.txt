@@ -73,20 +73,15 @@ else()
                  "anchor")
 endif()
 
-# W1, W2, W3 in 3D: render3d's pipeline (once the module has it) beside Mesa (OSMesa), driven
+# W1, W2, W3 in 3D: render3d's pipeline beside Mesa (OSMesa), driven
 # through the tests' reference renderer (tests/support), in child processes.
 target_sources(rastrum_bench PRIVATE bench_render3d.cpp)
 option(RASTRUM_BENCH_WITH_MESA "Use Mesa (OSMesa) as a benchmark anchor when it is found" ON)
-get_target_property(RASTRUM_BENCH_RENDER3D_SOURCES rastrum_render3d SOURCES)
-if("pipeline.cpp" IN_LIST RASTRUM_BENCH_RENDER3D_SOURCES
-   AND "lighting.cpp" IN_LIST RASTRUM_BENCH_RENDER3D_SOURCES)
-  target_compile_definitions(rastrum_bench PRIVATE RASTRUM_RENDER3D_HAS_PIPELINE=1)
-endif()
+target_compile_definitions(rastrum_bench PRIVATE RASTRUM_RENDER3D_HAS_PIPELINE=1)
 if(RASTRUM_BENCH_WITH_MESA)
   pkg_check_modules(BENCH_OSMESA QUIET osmesa)
 endif()
-if(RASTRUM_BENCH_WITH_MESA AND BENCH_OSMESA_FOUND
-   AND "lighting.cpp" IN_LIST RASTRUM_BENCH_RENDER3D_SOURCES)
+if(RASTRUM_BENCH_WITH_MESA AND BENCH_OSMESA_FOUND)
   if(NOT TARGET rastrum_mesa_reference)
     add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_BINARY_DIR}/bench/mesa_reference)
   endif()

@@ -534,7 +534,6 @@ TEST(MesaReference, SoftpipeAgreesWithLlvmpipeOnTheLitScene) {
   EXPECT_LE(double(c.more_off_edges), 0.001 * double(c.covered)) << c.histogram();
 }
 
-#if RASTRUM_RENDER3D_HAS_PIPELINE
 // ---------------------------------------------------------------------------------------
 // rastrum against llvmpipe.
 
@@ -708,7 +707,6 @@ TEST(RastrumVsMesa, ColourMaterialFlatShadingAndCullingAgreeWithLlvmpipe) {
   EXPECT_GT(c.covered, 9000u) << c.histogram();
   EXPECT_LE(double(c.more_off_edges), 0.001 * double(c.covered)) << c.histogram();
 }
-#endif
 
 }  // namespace
 }  // namespace rastrum::render3d

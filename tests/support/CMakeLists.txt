@@ -6,14 +6,3 @@ add_library(rastrum_mesa_reference STATIC mesa_reference.cpp)
 target_include_directories(rastrum_mesa_reference PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(rastrum_mesa_reference PUBLIC rastrum::render3d PRIVATE PkgConfig::OSMESA)
 rastrum_warnings(rastrum_mesa_reference)
-
-# What of render3d's implementation the module has, for code that links against it: the
-# lighting equation (RenderState's defaults need it) and the pipeline (Renderer).
-get_target_property(RASTRUM_RENDER3D_SOURCES rastrum_render3d SOURCES)
-if("lighting.cpp" IN_LIST RASTRUM_RENDER3D_SOURCES)
-  target_compile_definitions(rastrum_mesa_reference PUBLIC RASTRUM_RENDER3D_HAS_LIGHTING=1)
-endif()
-if("pipeline.cpp" IN_LIST RASTRUM_RENDER3D_SOURCES
-   AND "lighting.cpp" IN_LIST RASTRUM_RENDER3D_SOURCES)
-  target_compile_definitions(rastrum_mesa_reference PUBLIC RASTRUM_RENDER3D_HAS_PIPELINE=1)
-endif()
