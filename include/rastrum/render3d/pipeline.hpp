@@ -51,6 +51,84 @@ enum class ShadeModel { flat, smooth, phong };
 enum class CompareFunc { never, less, equal, lequal, greater, notequal, gequal, always };
 enum class FrontFace { ccw, cw };
 
+// Per-fragment operations after the depth test (GL 1.5 section 4.1), in GL's order:
+// scissor, alpha test, depth test, blending, logic op, colour mask. Fog (section 3.10)
+// is applied to the fragment colour before them.
+enum class BlendFactor {
+  zero,
+  one,
+  src_color,
+  one_minus_src_color,
+  dst_color,
+  one_minus_dst_color,
+  src_alpha,
+  one_minus_src_alpha,
+  dst_alpha,
+  one_minus_dst_alpha,
+  constant_color,
+  one_minus_constant_color,
+  constant_alpha,
+  one_minus_constant_alpha,
+  src_alpha_saturate
+};
+enum class BlendEquation { add, subtract, reverse_subtract, min, max };
+// glLogicOp's sixteen operations on the colour bits (s = source, d = destination).
+enum class LogicOp {
+  clear,          // 0
+  and_op,         // s & d
+  and_reverse,    // s & ~d
+  copy,           // s
+  and_inverted,   // ~s & d
+  noop,           // d
+  xor_op,         // s ^ d
+  or_op,          // s | d
+  nor,            // ~(s | d)
+  equiv,          // ~(s ^ d)
+  invert,         // ~d
+  or_reverse,     // s | ~d
+  copy_inverted,  // ~s
+  or_inverted,    // ~s | d
+  nand,           // ~(s & d)
+  set             // all ones
+};
+enum class FogMode { linear, exp, exp2 };
+enum class PolygonMode { point, line, fill };
+
+constexpr std::array<std::uint32_t, 32> make_full_stipple() {
+  std::array<std::uint32_t, 32> rows{};
+  for (auto& row : rows)
+    row = 0xFFFFFFFFu;
+  return rows;
+}
+
+struct BlendState {
+  bool enabled = false;  // GL_BLEND
+  BlendFactor src_rgb = BlendFactor::one, dst_rgb = BlendFactor::zero;
+  BlendFactor src_alpha = BlendFactor::one, dst_alpha = BlendFactor::zero;
+  BlendEquation equation_rgb = BlendEquation::add, equation_alpha = BlendEquation::add;
+  RgbaF color{0, 0, 0, 0};  // glBlendColor, for the constant factors
+};
+
+struct FogState {
+  bool enabled = false;  // GL_FOG
+  FogMode mode = FogMode::exp;
+  double density = 1, start = 0, end = 1;
+  RgbaF color{0, 0, 0, 0};
+  // The fog factor from the eye distance |z_eye| per vertex, interpolated (GL_FOG_HINT
+  // GL_FASTEST or GL_DONT_CARE), or per fragment (GL_NICEST).
+  bool per_fragment = false;
+};
+
+struct ScissorState {
+  bool enabled = false;  // GL_SCISSOR_TEST
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+struct PolygonOffsetState {
+  bool fill = false, line = false, point = false;  // GL_POLYGON_OFFSET_FILL / LINE / POINT
+  double factor = 0, units = 0;                    // glPolygonOffset
+};
+
 // One attribute array in client memory: `size` floats per vertex, `stride` bytes between
 // vertices (0: tightly packed). A null `data` means the attribute is not given and the
 // current value of the state is used for every vertex.
@@ -118,6 +196,35 @@ struct RenderState {
   double point_size = 1;
   double line_width = 1;
 
+  // Rasterization options (GL 1.5 sections 3.3 to 3.5).
+  PolygonMode polygon_mode_front = PolygonMode::fill;  // glPolygonMode
+  PolygonMode polygon_mode_back = PolygonMode::fill;
+  PolygonOffsetState polygon_offset;
+  // GL_POLYGON_STIPPLE: pixel (x, y) of a filled polygon is drawn only when bit (x mod 32)
+  // (bit 0 the least significant) of row (y mod 32) is set; row 0 is the bottom row.
+  bool polygon_stipple_enabled = false;
+  std::array<std::uint32_t, 32> polygon_stipple = make_full_stipple();
+  // GL_LINE_STIPPLE: fragment s of a line (counted along it from its first vertex,
+  // restarting at each line of GL_LINES, kept along strips and loops) is drawn when bit
+  // (s / factor) mod 16 of the pattern is set.
+  bool line_stipple_enabled = false;
+  int line_stipple_factor = 1;  // 1..256
+  std::uint16_t line_stipple_pattern = 0xFFFF;
+  // GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH: the fragment's alpha is multiplied
+  // by its pixel's coverage (used with blending).
+  bool point_smooth = false, line_smooth = false, polygon_smooth = false;
+
+  // Per-fragment operations.
+  FogState fog;
+  ScissorState scissor;
+  bool alpha_test = false;  // GL_ALPHA_TEST
+  CompareFunc alpha_func = CompareFunc::always;
+  double alpha_ref = 0;  // clamped to [0, 1]
+  BlendState blend;
+  bool logic_op_enabled = false;  // GL_COLOR_LOGIC_OP
+  LogicOp logic_op = LogicOp::copy;
+  std::array<bool, 4> color_mask{true, true, true, true};  // glColorMask r, g, b, a
+
   RgbaF current_color{1, 1, 1, 1};
   Vec3d current_normal{0, 0, 1};
   Vec4 current_texcoord{0, 0, 0, 1};
@@ -156,6 +263,15 @@ class Framebuffer {
   Image color_;
   std::vector<std::uint32_t, CacheAlignedAllocator<std::uint32_t>> depth_;
 };
+
+// glClear: the colour and depth buffers, inside the scissor box when the scissor test is
+// on, through the colour mask and the depth mask of `state`.
+struct ClearRequest {
+  bool color = false, depth = false;
+  RgbaF color_value{0, 0, 0, 0};  // glClearColor, clamped to [0, 1]
+  double depth_value = 1;         // glClearDepth, clamped to [0, 1]
+};
+void clear_buffers(Framebuffer& target, const RenderState& state, const ClearRequest& request);
 
 // A draw call: glDrawArrays (no indices: vertices first .. first + count - 1) or
 // glDrawElements (indices into the arrays; first and count select a range of them).
