@@ -1,0 +1,189 @@
+// An OpenGL 1.x rendering context: GL's state machine over the render3d pipeline.
+//
+// This is the C++ face of rastrum's GL front end. Every method is one GL command (its
+// name without the `gl` prefix) in one canonical parameter type; the C library
+// (GL/gl.h, librastrum-gl) converts GL's many variants (glVertex3s, glColor4ub, ...) into
+// these calls on the current context. Because nothing here is named `gl*`, a program
+// can use a rastrum::gl::Context beside the system's OpenGL.
+//
+// Errors follow the GL specification: a bad call records an error (the first one is kept
+// until GetError reads it) and changes nothing. Enum values are GL's own; take them from
+// rastrum's GL/gl.h or from the system's, which agree.
+//
+// Drawing is synchronous: when a call returns, its pixels are in the framebuffer.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "rastrum/core/result.hpp"
+#include "rastrum/render3d/pipeline.hpp"
+
+namespace rastrum::gl {
+
+using GLenum = unsigned int;
+using GLboolean = unsigned char;
+using GLbitfield = unsigned int;
+using GLbyte = signed char;
+using GLshort = short;
+using GLint = int;
+using GLubyte = unsigned char;
+using GLushort = unsigned short;
+using GLuint = unsigned int;
+using GLsizei = int;
+using GLfloat = float;
+using GLdouble = double;
+
+class Context {
+ public:
+  // A context with an RGBA8 colour buffer and a 24-bit depth buffer of width x height.
+  // Errors: a size outside 1..kMaxImageSide.
+  static Result<std::unique_ptr<Context>> create(int width, int height);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  // New buffer sizes; GL state is kept, the buffers' contents are cleared.
+  Status resize(int width, int height);
+  // Rasterizer threads (0: one per hardware thread); the output does not depend on it.
+  Status set_threads(int threads);
+  render3d::Framebuffer& framebuffer();
+  const render3d::Framebuffer& framebuffer() const;
+
+  // -- Errors and queries -------------------------------------------------------------
+  GLenum GetError();
+  const GLubyte* GetString(GLenum name);
+  // glGet in each of GL's four types, with the specification's conversions.
+  void GetBooleanv(GLenum pname, GLboolean* params);
+  void GetIntegerv(GLenum pname, GLint* params);
+  void GetFloatv(GLenum pname, GLfloat* params);
+  void GetDoublev(GLenum pname, GLdouble* params);
+  void GetPointerv(GLenum pname, void** params);
+  void Hint(GLenum target, GLenum mode);
+  void Finish();
+  void Flush();
+
+  // -- Capabilities ---------------------------------------------------------------------
+  void Enable(GLenum cap);
+  void Disable(GLenum cap);
+  GLboolean IsEnabled(GLenum cap);
+  void EnableClientState(GLenum array);
+  void DisableClientState(GLenum array);
+
+  // -- Immediate mode -------------------------------------------------------------------
+  void Begin(GLenum mode);
+  void End();
+  void Vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+  void Normal(GLfloat x, GLfloat y, GLfloat z);
+  // The C library maps integer colours to [0, 1] (or [-1, 1]) as GL specifies.
+  void Color(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
+  void TexCoord(GLfloat s, GLfloat t, GLfloat r, GLfloat q);
+  void EdgeFlag(GLboolean flag);
+  void Rect(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2);
+  void ArrayElement(GLint i);
+
+  // -- Matrices ---------------------------------------------------------------------------
+  void MatrixMode(GLenum mode);
+  void LoadIdentity();
+  void LoadMatrix(const GLdouble* m);  // column-major, as GL
+  void MultMatrix(const GLdouble* m);
+  void Translate(GLdouble x, GLdouble y, GLdouble z);
+  void Rotate(GLdouble angle_degrees, GLdouble x, GLdouble y, GLdouble z);
+  void Scale(GLdouble x, GLdouble y, GLdouble z);
+  void Frustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble near_val,
+               GLdouble far_val);
+  void Ortho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble near_val,
+             GLdouble far_val);
+  void PushMatrix();
+  void PopMatrix();
+  void Viewport(GLint x, GLint y, GLsizei width, GLsizei height);
+  void DepthRange(GLdouble near_val, GLdouble far_val);
+  void ClipPlane(GLenum plane, const GLdouble* equation);
+  void GetClipPlane(GLenum plane, GLdouble* equation);
+
+  // -- Lighting ---------------------------------------------------------------------------
+  // `params` holds as many values as `pname` takes (1 for scalars, 3 for GL_SPOT_DIRECTION,
+  // 4 for colours and positions). The scalar entry points (glLightf) go through
+  // the `scalar` overloads, which reject vector parameters with GL_INVALID_ENUM.
+  void Light(GLenum light, GLenum pname, const GLfloat* params);
+  void Light(GLenum light, GLenum pname, GLfloat param);
+  void GetLight(GLenum light, GLenum pname, GLfloat* params);
+  void LightModel(GLenum pname, const GLfloat* params);
+  void LightModel(GLenum pname, GLfloat param);
+  void Material(GLenum face, GLenum pname, const GLfloat* params);
+  void Material(GLenum face, GLenum pname, GLfloat param);
+  void GetMaterial(GLenum face, GLenum pname, GLfloat* params);
+  void ColorMaterial(GLenum face, GLenum mode);
+  void ShadeModel(GLenum mode);
+
+  // -- Rasterization and fragments ------------------------------------------------------
+  void FrontFace(GLenum mode);
+  void CullFace(GLenum mode);
+  void PolygonMode(GLenum face, GLenum mode);
+  void PolygonOffset(GLfloat factor, GLfloat units);
+  void PolygonStipple(const GLubyte* mask);  // unpacked with the pixel-store state
+  void GetPolygonStipple(GLubyte* mask);
+  void LineStipple(GLint factor, GLushort pattern);
+  void LineWidth(GLfloat width);
+  void PointSize(GLfloat size);
+  void DepthFunc(GLenum func);
+  void DepthMask(GLboolean flag);
+  void AlphaFunc(GLenum func, GLfloat ref);
+  void BlendFunc(GLenum sfactor, GLenum dfactor);
+  void BlendFuncSeparate(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha);
+  void BlendEquation(GLenum mode);
+  void BlendColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
+  void LogicOp(GLenum opcode);
+  void ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a);
+  void Scissor(GLint x, GLint y, GLsizei width, GLsizei height);
+  // glFogf/glFogfv/glFogi: `params` holds 4 values for GL_FOG_COLOR, else 1 (GL_FOG_MODE as
+  // the enum's value).
+  void Fog(GLenum pname, const GLfloat* params);
+  void Fog(GLenum pname, GLfloat param);
+  void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
+  void ClearDepth(GLdouble depth);
+  void Clear(GLbitfield mask);
+  void DrawBuffer(GLenum mode);
+  void ReadBuffer(GLenum mode);
+
+  // -- Raster position and bitmaps (GLUT's bitmap fonts) ----------------------------------
+  void RasterPos(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+  void Bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove,
+              GLfloat ymove, const GLubyte* bitmap);
+  void PixelStore(GLenum pname, GLint param);
+
+  // -- Display lists ----------------------------------------------------------------------
+  GLuint GenLists(GLsizei range);
+  void NewList(GLuint list, GLenum mode);
+  void EndList();
+  void CallList(GLuint list);
+  void CallLists(GLsizei n, GLenum type, const void* lists);
+  void DeleteLists(GLuint list, GLsizei range);
+  GLboolean IsList(GLuint list);
+  void ListBase(GLuint base);
+
+  // -- Vertex arrays ----------------------------------------------------------------------
+  void VertexPointer(GLint size, GLenum type, GLsizei stride, const void* pointer);
+  void NormalPointer(GLenum type, GLsizei stride, const void* pointer);
+  void ColorPointer(GLint size, GLenum type, GLsizei stride, const void* pointer);
+  void TexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* pointer);
+  void EdgeFlagPointer(GLsizei stride, const void* pointer);
+  void IndexPointer(GLenum type, GLsizei stride, const void* pointer);
+  void InterleavedArrays(GLenum format, GLsizei stride, const void* pointer);
+  void DrawArrays(GLenum mode, GLint first, GLsizei count);
+  void DrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices);
+
+  // -- Attribute stacks -------------------------------------------------------------------
+  void PushAttrib(GLbitfield mask);
+  void PopAttrib();
+  void PushClientAttrib(GLbitfield mask);
+  void PopClientAttrib();
+
+  struct State;  // everything above, private to the implementation
+
+ private:
+  Context();
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace rastrum::gl
