@@ -1,0 +1,175 @@
+// The state behind rastrum::gl::Context, private to the gl module.
+//
+// `Server` is everything glPushAttrib can save (GL's server state apart from the matrix
+// stacks, display lists and the framebuffer); `ClientState` is what glPushClientAttrib
+// saves. The pipeline's own RenderState lives inside Server, so most GL commands change a
+// field the renderer reads directly.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "rastrum/gl/context.hpp"
+#include "rastrum/render3d/matrix_stack.hpp"
+#include "rastrum/render3d/pipeline.hpp"
+
+namespace rastrum::gl {
+
+inline constexpr int kMaxAttribStackDepth = 16;
+inline constexpr int kMaxClientAttribStackDepth = 16;
+inline constexpr int kMaxListNesting = 64;
+inline constexpr std::size_t kModelviewStackDepth = 32;
+inline constexpr std::size_t kProjectionStackDepth = 32;
+inline constexpr std::size_t kTextureStackDepth = 10;
+inline constexpr double kMaxPointSize = 64;
+inline constexpr double kMaxLineWidth = 64;
+
+struct RasterPosition {
+  render3d::Vec4 window{0, 0, 0, 1};  // x, y, z (0..1) in window coordinates, w = w_clip
+  bool valid = true;
+  RgbaF color{1, 1, 1, 1};
+  double distance = 0;
+  render3d::Vec4 texcoord{0, 0, 0, 1};
+};
+
+struct PixelStoreModes {
+  bool swap_bytes = false, lsb_first = false;
+  GLint row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4;
+};
+
+struct Server {
+  render3d::RenderState rs;
+  // Clip planes in eye coordinates, kept when disabled (glGetClipPlane reads them).
+  std::array<render3d::Vec4, 6> clip_equation{};
+  std::array<bool, 6> clip_enabled{};
+  std::array<GLint, 4> viewport{0, 0, 0, 0};
+  RgbaF clear_color{0, 0, 0, 0};
+  double clear_depth = 1;
+  double clear_accum[4] = {0, 0, 0, 0};
+  GLenum matrix_mode = GL_MODELVIEW;
+  GLenum perspective_hint = GL_DONT_CARE, point_smooth_hint = GL_DONT_CARE,
+         line_smooth_hint = GL_DONT_CARE, polygon_smooth_hint = GL_DONT_CARE,
+         fog_hint = GL_DONT_CARE;
+  // Capabilities that change nothing in this part of the front end but are GL state.
+  bool dither = true, texture_1d = false, texture_2d = false, auto_normal = false;
+  bool stencil_test = false, index_logic_op = false;
+  std::array<bool, 4> texture_gen{};
+  GLuint list_base = 0;
+  GLenum draw_buffer = GL_BACK, read_buffer = GL_BACK;
+  bool edge_flag = true;
+  RasterPosition raster;
+  // glColorMaterial's enums, as given (the pipeline's fields hold the same choice).
+  GLenum color_material_face = GL_FRONT_AND_BACK;
+  GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+  GLenum cull_face_mode = GL_BACK;
+  GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO, blend_src_alpha = GL_ONE,
+         blend_dst_alpha = GL_ZERO, blend_equation = GL_FUNC_ADD;
+  GLenum fog_mode = GL_EXP;
+};
+
+struct ClientArray {
+  bool enabled = false;
+  GLint size = 4;
+  GLenum type = GL_FLOAT;
+  GLsizei stride = 0;
+  const void* pointer = nullptr;
+};
+
+struct ClientState {
+  ClientArray vertex, normal{false, 3, GL_FLOAT, 0, nullptr}, color, texcoord,
+      edge_flag{false, 1, GL_UNSIGNED_BYTE, 0, nullptr}, index{false, 1, GL_FLOAT, 0, nullptr};
+  PixelStoreModes pack, unpack;
+};
+
+struct AttribEntry {
+  GLbitfield mask = 0;
+  std::unique_ptr<Server> saved;
+};
+struct ClientAttribEntry {
+  GLbitfield mask = 0;
+  ClientState saved;
+};
+
+// A compiled display-list command: it replays one GL call on the context.
+using ListOp = std::function<void(Context&)>;
+
+struct Context::State {
+  render3d::Renderer renderer{1};
+  render3d::Framebuffer framebuffer;
+  Server server;
+  ClientState client;
+  GLenum error = GL_NO_ERROR;
+
+  render3d::MatrixStack modelview{kModelviewStackDepth};
+  render3d::MatrixStack projection{kProjectionStackDepth};
+  render3d::MatrixStack texture{kTextureStackDepth};
+
+  // Immediate mode: the vertices of the current glBegin/glEnd, each with its attributes.
+  bool inside_begin_end = false;
+  GLenum begin_mode = GL_POINTS;
+  std::vector<float> positions, normals, colors, texcoords;
+  std::vector<std::uint8_t> edge_flags;
+
+  // Display lists.
+  std::unordered_map<GLuint, std::vector<ListOp>> lists;
+  GLuint compiling_list = 0;  // 0: not compiling
+  GLenum list_mode = GL_COMPILE;
+  std::vector<ListOp> compiling_ops;
+  int replay_depth = 0;  // > 0 while a list executes
+
+  std::vector<AttribEntry> attrib_stack;
+  std::vector<ClientAttribEntry> client_attrib_stack;
+
+  explicit State(render3d::Framebuffer fb) : framebuffer(std::move(fb)) {}
+
+  void set_error(GLenum e) {
+    if (error == GL_NO_ERROR) error = e;
+  }
+  render3d::MatrixStack& current_stack() {
+    if (server.matrix_mode == GL_PROJECTION) return projection;
+    if (server.matrix_mode == GL_TEXTURE) return texture;
+    return modelview;
+  }
+  // True (and records GL_INVALID_OPERATION) between glBegin and glEnd, where most
+  // commands are errors.
+  bool refuse_inside_begin_end() {
+    if (!inside_begin_end) return false;
+    set_error(GL_INVALID_OPERATION);
+    return true;
+  }
+  // Whether a list-compilable call must be recorded, and whether it must also run now.
+  bool recording() const { return compiling_list != 0 && replay_depth == 0; }
+  bool execute_now() const { return !recording() || list_mode == GL_COMPILE_AND_EXECUTE; }
+};
+
+// Records `op` into the list being compiled. Returns true when the call must not also be
+// executed (GL_COMPILE).
+inline bool record(Context::State& s, ListOp op) {
+  if (!s.recording()) return false;
+  s.compiling_ops.push_back(std::move(op));
+  return s.list_mode == GL_COMPILE;
+}
+
+// Enum conversions shared by the context's sources.
+std::optional<render3d::CompareFunc> compare_func_from(GLenum e);
+GLenum compare_func_to(render3d::CompareFunc f);
+std::optional<render3d::Primitive> primitive_from(GLenum e);
+
+// The flag behind a glEnable capability, or null for an unknown one.
+bool* capability_flag(Context::State& s, GLenum cap);
+// The client array glEnableClientState names, or null.
+ClientArray* client_array_of(Context::State& s, GLenum array);
+
+// Draws the arrays through the pipeline with the current state (matrices from the
+// stacks, clip planes from the enabled equations).
+void draw_arrays(Context::State& s, const render3d::VertexArrays& arrays,
+                 const render3d::DrawCall& call);
+
+}  // namespace rastrum::gl
