@@ -52,6 +52,10 @@ add_subdirectory(src/color)
 add_subdirectory(src/halftone)
 add_subdirectory(src/plot)
 add_subdirectory(src/scene)
+# librastrum-gl.so, the C face of the gl module; GLU and GLUT link against it.
+if(TARGET rastrum_gl)
+  add_subdirectory(src/glapi)
+endif()
 
 add_library(rastrum INTERFACE)
 add_library(rastrum::rastrum ALIAS rastrum)
@@ -84,3 +88,4 @@ if(RASTRUM_BUILD_BENCH AND NOT RASTRUM_SANITIZE AND NOT RASTRUM_FUZZ)
 endif()
 
 include(cmake/RastrumInstall.cmake)
+include(cmake/RastrumGlInstall.cmake)
