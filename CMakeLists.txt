@@ -56,6 +56,7 @@ add_subdirectory(src/scene)
 if(TARGET rastrum_gl)
   add_subdirectory(src/glapi)
 endif()
+add_subdirectory(src/glu)
 
 add_library(rastrum INTERFACE)
 add_library(rastrum::rastrum ALIAS rastrum)
