@@ -67,6 +67,50 @@ int clip_polygon(const float* in, int count, int stride, PlaneMask planes, int u
   return count;
 }
 
+int clip_polygon_with_flags(const float* in, int count, int stride, PlaneMask planes,
+                            int user_offset, const std::uint8_t* flags, std::vector<float>& out,
+                            std::vector<float>& scratch, std::vector<std::uint8_t>& out_flags) {
+  const std::size_t capacity = std::size_t(count + kFrustumPlanes + kMaxUserPlanes + 1) * stride;
+  const std::size_t flag_capacity = std::size_t(count + kFrustumPlanes + kMaxUserPlanes + 1);
+  out.assign(in, in + std::size_t(count) * stride);
+  out.resize(capacity);
+  scratch.resize(capacity);
+  out_flags.assign(flags, flags + count);
+  out_flags.resize(flag_capacity);
+  std::vector<std::uint8_t> next_flags(flag_capacity);
+  for (int p = 0; p < kFrustumPlanes + kMaxUserPlanes && count > 0; ++p) {
+    if (!(planes >> p & 1u)) continue;
+    int written = 0;
+    for (int i = 0; i < count; ++i) {
+      const float* a = &out[std::size_t(i) * stride];
+      const float* b = &out[std::size_t((i + 1) % count) * stride];
+      const float da = plane_distance(a, p, user_offset);
+      const float db = plane_distance(b, p, user_offset);
+      const bool a_in = da >= 0, b_in = db >= 0;
+      const std::uint8_t flag = out_flags[std::size_t(i)];
+      if (a_in) {
+        next_flags[std::size_t(written)] = flag;
+        std::copy(a, a + stride, &scratch[std::size_t(written++) * stride]);
+      }
+      if (a_in != b_in) {
+        const float* inside = a_in ? a : b;
+        const float* outside = a_in ? b : a;
+        const float di = a_in ? da : db, dout = a_in ? db : da;
+        const float t = di / (di - dout);
+        // Leaving: the next edge runs along the plane. Entering: it is the rest of a -> b.
+        next_flags[std::size_t(written)] = a_in ? 0 : flag;
+        lerp_vertex(inside, outside, t, stride, &scratch[std::size_t(written++) * stride]);
+      }
+    }
+    count = written;
+    std::swap(out, scratch);
+    std::swap(out_flags, next_flags);
+    out.resize(capacity);
+    scratch.resize(capacity);
+  }
+  return count;
+}
+
 bool clip_segment(const float* a, const float* b, PlaneMask planes, int user_offset, float& t0,
                   float& t1) {
   t0 = 0;

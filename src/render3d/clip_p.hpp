@@ -48,6 +48,13 @@ PlaneMask outcode(const float* v, PlaneMask enabled, int user_offset);
 int clip_polygon(const float* in, int count, int stride, PlaneMask planes, int user_offset,
                  std::vector<float>& out, std::vector<float>& scratch);
 
+// The same, carrying GL's edge flags (flag k: the edge from vertex k to vertex k + 1 is a
+// boundary edge): a clipped edge keeps its flag, an edge the clipping introduces along a
+// plane is not a boundary edge.
+int clip_polygon_with_flags(const float* in, int count, int stride, PlaneMask planes,
+                            int user_offset, const std::uint8_t* flags, std::vector<float>& out,
+                            std::vector<float>& scratch, std::vector<std::uint8_t>& out_flags);
+
 // Liang-Barsky in 4D for the segment a -> b: the kept part is t0 <= t <= t1. False when
 // nothing is left.
 bool clip_segment(const float* a, const float* b, PlaneMask planes, int user_offset, float& t0,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -38,6 +39,56 @@ Result<Framebuffer> Framebuffer::create(int width, int height) {
 void Framebuffer::clear_depth(double d) {
   d = std::clamp(std::isnan(d) ? 1.0 : d, 0.0, 1.0);
   std::fill(depth_.begin(), depth_.end(), std::uint32_t(std::lround(d * kDepthMax)));
+}
+
+void clear_buffers(Framebuffer& target, const RenderState& state, const ClearRequest& request) {
+  const int width = target.width(), height = target.height();
+  std::int64_t x0 = 0, y0 = 0, x1 = width, y1 = height;  // [x0, x1) x [y0, y1)
+  if (state.scissor.enabled) {
+    const ScissorState& s = state.scissor;
+    x0 = std::max<std::int64_t>(x0, s.x);
+    y0 = std::max<std::int64_t>(y0, s.y);
+    x1 = std::min<std::int64_t>(x1, std::int64_t(s.x) + std::max(0, s.width));
+    y1 = std::min<std::int64_t>(y1, std::int64_t(s.y) + std::max(0, s.height));
+    if (x0 >= x1 || y0 >= y1) return;
+  }
+  const bool whole = x0 == 0 && y0 == 0 && x1 == width && y1 == height;
+  const std::uint32_t mask = detail::color_write_mask(state.color_mask);
+  if (request.color && mask != 0) {
+    const RgbaF& c = request.color_value;
+    const Rgba8 value{detail::unorm8(c.r), detail::unorm8(c.g), detail::unorm8(c.b),
+                      detail::unorm8(c.a)};
+    const std::uint32_t word = std::bit_cast<std::uint32_t>(value);
+    auto* words = reinterpret_cast<std::uint32_t*>(target.color().pixels().data());
+    if (whole && mask == 0xFFFFFFFFu) {
+      // One contiguous fill of the whole buffer: memory bound.
+      std::fill_n(words, std::size_t(width) * std::size_t(height), word);
+    } else {
+      for (std::int64_t j = y0; j < y1; ++j) {
+        std::uint32_t* row = words + std::size_t(j) * std::size_t(width);
+        if (mask == 0xFFFFFFFFu) {
+          std::fill(row + x0, row + x1, word);
+        } else {
+          for (std::int64_t i = x0; i < x1; ++i)
+            row[i] = (row[i] & ~mask) | (word & mask);
+        }
+      }
+    }
+  }
+  if (request.depth && state.depth_mask) {
+    const double d =
+        std::clamp(std::isnan(request.depth_value) ? 1.0 : request.depth_value, 0.0, 1.0);
+    const std::uint32_t value = std::uint32_t(std::lround(d * Framebuffer::kDepthMax));
+    std::span<std::uint32_t> depth = target.depth();
+    if (whole) {
+      std::fill(depth.begin(), depth.end(), value);
+    } else {
+      for (std::int64_t j = y0; j < y1; ++j) {
+        std::uint32_t* row = depth.data() + std::size_t(j) * std::size_t(width);
+        std::fill(row + x0, row + x1, value);
+      }
+    }
+  }
 }
 
 namespace {
@@ -87,6 +138,12 @@ Result<VertexBuffer> VertexBuffer::create(const VertexArrays& arrays) {
                             "texture coordinate", 1, 4);
       !s)
     return s.error();
+  if (a.edge_flags != nullptr) {
+    const std::size_t step = a.edge_flag_stride == 0 ? 1 : a.edge_flag_stride;
+    b.edge_flags_.resize(n);
+    for (std::size_t v = 0; v < n; ++v)
+      b.edge_flags_[v] = a.edge_flags[v * step];
+  }
   b.view_.count = n;
   auto view = [&](const std::vector<float>& v, const FloatArray& src) {
     return v.empty() && src.data == nullptr ? FloatArray{} : FloatArray{v.data(), src.size, 0};
@@ -96,6 +153,7 @@ Result<VertexBuffer> VertexBuffer::create(const VertexArrays& arrays) {
   b.view_.colors = view(b.colors_, a.colors);
   b.view_.texcoords = view(b.texcoords_, a.texcoords);
   if (a.colors8.data != nullptr) b.view_.colors8 = {b.colors8_.data(), a.colors8.size, 0};
+  if (a.edge_flags != nullptr) b.view_.edge_flags = b.edge_flags_.data();
   return b;
 }
 
@@ -137,6 +195,7 @@ struct Layout {
   int varyings = 4;     // floats interpolated per facing
   int user_offset = 0;  // user clip distances
   int user_count = 0;
+  int fog = -1;  // fog on: the vertex's fog coordinate or factor
 };
 
 struct FloatMatrices {
@@ -232,6 +291,8 @@ struct Renderer::Impl {
     std::vector<const WindowVertex*> wp;
     std::vector<const float*> vp;
     std::vector<float> eye, normals, light_in, primary, secondary, back_primary, back_secondary;
+    std::vector<std::uint8_t> flags, clipped_flags;
+    std::vector<const float*> records;
   };
   std::vector<Scratch> scratch;
 
@@ -244,9 +305,16 @@ struct Renderer::Impl {
   WindowVertex to_window(const float* v) const;
   Rgba8 flat_color(const float* v, bool back) const;
   void triangle_or_polygon(const std::uint32_t* ids, int n, std::uint32_t provoking, Chunk& chunk,
-                           Scratch& sc, DrawStats& st);
+                           Scratch& sc, DrawStats& st, const std::uint8_t* edge_flags = nullptr);
+  void unfilled_polygon(PolygonMode mode, const WindowVertex* const* wp, const float* const* rec,
+                        const std::uint8_t* flags, int count, int offset, bool back, Rgba8 flat,
+                        Chunk& chunk);
+  // The segment a -> b clipped and in window coordinates (varyings pointing into `sc`
+  // when clipped); false when nothing is left.
+  bool window_segment(std::uint32_t a, std::uint32_t b, WindowVertex& wa, WindowVertex& wb,
+                      float& fog_a, float& fog_b, Scratch& sc, bool& clipped) const;
   void line(std::uint32_t a, std::uint32_t b, std::uint32_t provoking, Chunk& chunk, Scratch& sc,
-            DrawStats& st);
+            DrawStats& st, std::uint32_t stipple_start = 0);
   void point(std::uint32_t a, Chunk& chunk, DrawStats& st);
 };
 
@@ -340,6 +408,7 @@ void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
     ++l.user_count;
   }
   l.stride = next + l.user_count;
+  if (s.fog.enabled) l.fog = l.stride++;
   layout = l;
 
   const Mat4 mvp = s.projection * s.modelview;
@@ -385,6 +454,36 @@ void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
   fragment.shade = s.shade_model;
   fragment.secondary = !phong && lit && s.light.model.separate_specular;
   fragment.lighting = &s.light;
+  if (s.scissor.enabled) {
+    // The scissor test is a rectangle like the viewport's: both paths clip to it.
+    const ScissorState& sc = s.scissor;
+    const PixelRect box{sc.x, sc.y, std::int64_t(sc.x) + std::max(0, sc.width) - 1,
+                        std::int64_t(sc.y) + std::max(0, sc.height) - 1};
+    fragment.bounds = {
+        std::max(fragment.bounds.xmin, box.xmin), std::max(fragment.bounds.ymin, box.ymin),
+        std::min(fragment.bounds.xmax, box.xmax), std::min(fragment.bounds.ymax, box.ymax)};
+  }
+  fragment.ops = detail::make_fragment_ops(s);
+  fragment.fog = detail::make_fog_params(s.fog);
+  fragment.polygon_stipple = s.polygon_stipple_enabled ? s.polygon_stipple.data() : nullptr;
+  fragment.line_stipple = s.line_stipple_enabled && s.line_stipple_pattern != 0xFFFF;
+  fragment.line_stipple_factor = std::clamp(s.line_stipple_factor, 1, 256);
+  fragment.line_stipple_pattern = s.line_stipple_pattern;
+  fragment.offset_fill = s.polygon_offset.fill && s.depth_test;
+  fragment.offset_factor = float(s.polygon_offset.factor);
+  fragment.offset_units = float(s.polygon_offset.units);
+  fragment.point_smooth = s.point_smooth;
+  fragment.line_smooth = s.line_smooth;
+  fragment.polygon_smooth = s.polygon_smooth;
+  const detail::FragmentOps& o = fragment.ops;
+  const bool unfilled =
+      s.polygon_mode_front != PolygonMode::fill || s.polygon_mode_back != PolygonMode::fill;
+  const bool offset =
+      s.depth_test && (s.polygon_offset.fill || s.polygon_offset.line || s.polygon_offset.point);
+  fragment.general = s.fog.enabled || o.alpha_test || o.blend || o.logic ||
+                     o.write_mask != 0xFFFFFFFFu || fragment.polygon_stipple != nullptr ||
+                     fragment.line_stipple || offset || unfilled || s.point_smooth ||
+                     s.line_smooth || s.polygon_smooth;
   grid.columns = (target.width() + detail::kTileSize - 1) / detail::kTileSize;
   grid.rows = (target.height() + detail::kTileSize - 1) / detail::kTileSize;
 }
@@ -454,7 +553,7 @@ void Renderer::Impl::transform_block(std::size_t begin, std::size_t end, Scratch
   const Layout& l = layout;
   const bool phong = s.shade_model == ShadeModel::phong;
   const bool lit = s.lighting && !phong;
-  const bool need_eye = lit || phong || l.user_count > 0;
+  const bool need_eye = lit || phong || l.user_count > 0 || l.fog >= 0;
   const bool need_normal = lit || phong;
   const bool use_color_material = s.light.color_material;
   if (!need_eye && !need_normal) {
@@ -551,6 +650,11 @@ void Renderer::Impl::transform_block(std::size_t begin, std::size_t end, Scratch
       const Vec4& pl = user_planes[std::size_t(u)];
       out[l.user_offset + u] = float(pl.x * eye[0] + pl.y * eye[1] + pl.z * eye[2] + pl.w * eye[3]);
     }
+    if (l.fog >= 0) {
+      // GL's "eye plane absolute" fog coordinate, |z_eye|, as Mesa computes it.
+      const float c = std::abs(eye[2]);
+      out[l.fog] = fragment.fog.per_fragment ? c : detail::fog_factor(fragment.fog, c);
+    }
   }
   if (lit) {
     sc.primary.resize(n * 4);
@@ -595,7 +699,8 @@ Rgba8 Renderer::Impl::flat_color(const float* v, bool back) const {
 }
 
 void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::uint32_t provoking,
-                                         Chunk& chunk, Scratch& sc, DrawStats& st) {
+                                         Chunk& chunk, Scratch& sc, DrawStats& st,
+                                         const std::uint8_t* edge_flags) {
   const RenderState& s = *state;
   const int stride = layout.stride;
   ++st.primitives;
@@ -631,8 +736,17 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
       std::copy_n(&vertices[std::size_t(ids[k]) * std::size_t(stride)], stride,
                   &sc.polygon[std::size_t(k) * std::size_t(stride)]);
     }
-    count = detail::clip_polygon(sc.polygon.data(), n, stride, any, layout.user_offset, sc.clipped,
-                                 sc.clip_scratch);
+    if (edge_flags != nullptr || fragment.general) {
+      sc.flags.assign(std::size_t(n), 1);
+      if (edge_flags != nullptr) std::copy(edge_flags, edge_flags + n, sc.flags.begin());
+      count = detail::clip_polygon_with_flags(sc.polygon.data(), n, stride, any, layout.user_offset,
+                                              sc.flags.data(), sc.clipped, sc.clip_scratch,
+                                              sc.clipped_flags);
+      edge_flags = sc.clipped_flags.data();
+    } else {
+      count = detail::clip_polygon(sc.polygon.data(), n, stride, any, layout.user_offset,
+                                   sc.clipped, sc.clip_scratch);
+    }
     if (count < 3) return;
     verts = sc.clipped.data();
     sc.window.resize(std::size_t(count));
@@ -677,35 +791,116 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
             offset;
   }
   const int varyings = fragment.shade == ShadeModel::flat ? 0 : layout.varyings;
+  if (!fragment.general) {
+    for (int k = 1; k + 1 < count; ++k) {
+      const WindowVertex* tv[3] = {wp[0], wp[k], wp[k + 1]};
+      const float* tvar[3] = {vp[0], vp[k], vp[k + 1]};
+      st.triangles_rasterized +=
+          detail::setup_triangle(fragment, grid, tv, tvar, varyings, back, flat, chunk) ? 1 : 0;
+    }
+    return;
+  }
+  sc.records.resize(std::size_t(count));
+  for (int k = 0; k < count; ++k) {
+    sc.records[std::size_t(k)] = vp[k] - offset;
+  }
+  const PolygonMode mode = front ? s.polygon_mode_front : s.polygon_mode_back;
+  if (mode != PolygonMode::fill) {
+    unfilled_polygon(mode, wp, sc.records.data(), edge_flags, count, offset, back, flat, chunk);
+    return;
+  }
   for (int k = 1; k + 1 < count; ++k) {
     const WindowVertex* tv[3] = {wp[0], wp[k], wp[k + 1]};
     const float* tvar[3] = {vp[0], vp[k], vp[k + 1]};
-    st.triangles_rasterized +=
-        detail::setup_triangle(fragment, grid, tv, tvar, varyings, back, flat, chunk) ? 1 : 0;
+    float fog[3] = {0, 0, 0};
+    if (layout.fog >= 0) {
+      fog[0] = sc.records[0][layout.fog];
+      fog[1] = sc.records[std::size_t(k)][layout.fog];
+      fog[2] = sc.records[std::size_t(k) + 1][layout.fog];
+    }
+    st.triangles_rasterized += detail::setup_triangle(fragment, grid, tv, tvar, varyings, back,
+                                                      flat, chunk, layout.fog >= 0 ? fog : nullptr)
+                                   ? 1
+                                   : 0;
   }
 }
 
-void Renderer::Impl::line(std::uint32_t a, std::uint32_t b, std::uint32_t provoking, Chunk& chunk,
-                          Scratch& sc, DrawStats& st) {
-  const int stride = layout.stride;
-  ++st.primitives;
-  const PlaneMask ca = codes[a], cb = codes[b];
-  if ((ca & cb) != 0) {
-    ++st.clipped;
-    return;
+void Renderer::Impl::unfilled_polygon(PolygonMode mode, const WindowVertex* const* wp,
+                                      const float* const* rec, const std::uint8_t* flags, int count,
+                                      int offset, bool back, Rgba8 flat, Chunk& chunk) {
+  const RenderState& s = *state;
+  // The polygon's depth offset (GL 1.5 section 3.5.5) from the slope of its largest fan
+  // triangle, in window depth per pixel.
+  float z_offset = 0;
+  const bool offset_on = mode == PolygonMode::line ? s.polygon_offset.line : s.polygon_offset.point;
+  if (offset_on && s.depth_test) {
+    double best = 0, dzdx = 0, dzdy = 0;
+    for (int k = 1; k + 1 < count; ++k) {
+      const double x1 = double(wp[k]->x - wp[0]->x) / detail::kSubpixelOne;
+      const double y1 = double(wp[k]->y - wp[0]->y) / detail::kSubpixelOne;
+      const double x2 = double(wp[k + 1]->x - wp[0]->x) / detail::kSubpixelOne;
+      const double y2 = double(wp[k + 1]->y - wp[0]->y) / detail::kSubpixelOne;
+      const double det = x1 * y2 - x2 * y1;
+      if (std::abs(det) <= best) continue;
+      best = std::abs(det);
+      const double z1 = double(wp[k]->z) - wp[0]->z, z2 = double(wp[k + 1]->z) - wp[0]->z;
+      dzdx = (z1 * y2 - z2 * y1) / det;
+      dzdy = (z2 * x1 - z1 * x2) / det;
+    }
+    z_offset = float(s.polygon_offset.factor * std::max(std::abs(dzdx), std::abs(dzdy)) +
+                     s.polygon_offset.units * detail::kDepthUnit);
   }
-  WindowVertex wa, wb;
+  const bool flat_shaded = fragment.shade == ShadeModel::flat;
+  const int fog = layout.fog;
+  auto vertex_color = [&](const float* c) -> Rgba8 {
+    if (flat_shaded) return flat;
+    const bool sum = fragment.secondary;
+    return {detail::to_unorm8(c[0] + (sum ? c[4] : 0.0f)),
+            detail::to_unorm8(c[1] + (sum ? c[5] : 0.0f)),
+            detail::to_unorm8(c[2] + (sum ? c[6] : 0.0f)), detail::to_unorm8(c[3])};
+  };
+  (void)back;
+  for (int k = 0; k < count; ++k) {
+    if (flags != nullptr && flags[k] == 0) continue;  // not the start of a boundary edge
+    const int next = k + 1 == count ? 0 : k + 1;
+    if (mode == PolygonMode::point) {
+      constexpr float kToPixels = 1.0f / detail::kSubpixelOne;
+      detail::setup_point(fragment, grid, float(wp[k]->x) * kToPixels, float(wp[k]->y) * kToPixels,
+                          std::clamp(wp[k]->z + z_offset, 0.0f, 1.0f), s.point_size,
+                          vertex_color(rec[k] + offset), chunk, fog >= 0 ? rec[k][fog] : 0.0f);
+      continue;
+    }
+    WindowVertex a = *wp[k], b = *wp[next];
+    a.z += z_offset;
+    b.z += z_offset;
+    a.varyings = rec[k] + offset;
+    b.varyings = rec[next] + offset;
+    detail::LineExtras extras;
+    if (fog >= 0) {
+      extras.fog_a = rec[k][fog];
+      extras.fog_b = rec[next][fog];
+    }
+    const int varyings = fragment.shade == ShadeModel::phong ? 4 : layout.varyings;
+    detail::setup_line(fragment, grid, a, b, flat_shaded ? 0 : varyings, s.line_width, flat_shaded,
+                       flat, chunk, extras);
+  }
+}
+
+bool Renderer::Impl::window_segment(std::uint32_t a, std::uint32_t b, WindowVertex& wa,
+                                    WindowVertex& wb, float& fog_a, float& fog_b, Scratch& sc,
+                                    bool& clipped) const {
+  const int stride = layout.stride;
+  const PlaneMask ca = codes[a], cb = codes[b];
+  clipped = (ca | cb) != 0;
+  if ((ca & cb) != 0) return false;
   const float* va = &vertices[std::size_t(a) * std::size_t(stride)];
   const float* vb = &vertices[std::size_t(b) * std::size_t(stride)];
-  if ((ca | cb) == 0) {
+  if (!clipped) {
     wa = window[a];
     wb = window[b];
-    wa.varyings = va + layout.front;
-    wb.varyings = vb + layout.front;
   } else {
-    ++st.clipped;
     float t0, t1;
-    if (!detail::clip_segment(va, vb, ca | cb, layout.user_offset, t0, t1)) return;
+    if (!detail::clip_segment(va, vb, ca | cb, layout.user_offset, t0, t1)) return false;
     sc.polygon.resize(2 * std::size_t(stride));
     float* na = sc.polygon.data();
     float* nb = na + stride;
@@ -713,18 +908,36 @@ void Renderer::Impl::line(std::uint32_t a, std::uint32_t b, std::uint32_t provok
       na[k] = va[k] + t0 * (vb[k] - va[k]);
       nb[k] = va[k] + t1 * (vb[k] - va[k]);
     }
-    if (!(na[3] > 0 && nb[3] > 0)) return;
+    if (!(na[3] > 0 && nb[3] > 0)) return false;
     wa = to_window(na);
     wb = to_window(nb);
-    wa.varyings = na + layout.front;
-    wb.varyings = nb + layout.front;
+    va = na;
+    vb = nb;
   }
+  wa.varyings = va + layout.front;
+  wb.varyings = vb + layout.front;
+  fog_a = layout.fog >= 0 ? va[layout.fog] : 0.0f;
+  fog_b = layout.fog >= 0 ? vb[layout.fog] : 0.0f;
+  return true;
+}
+
+void Renderer::Impl::line(std::uint32_t a, std::uint32_t b, std::uint32_t provoking, Chunk& chunk,
+                          Scratch& sc, DrawStats& st, std::uint32_t stipple_start) {
+  const int stride = layout.stride;
+  ++st.primitives;
+  WindowVertex wa, wb;
+  detail::LineExtras extras;
+  extras.stipple_start = stipple_start;
+  bool clipped = false;
+  const bool kept = window_segment(a, b, wa, wb, extras.fog_a, extras.fog_b, sc, clipped);
+  if (clipped) ++st.clipped;
+  if (!kept) return;
   const bool flat = fragment.shade == ShadeModel::flat;
   const Rgba8 color =
       flat ? flat_color(&vertices[std::size_t(provoking) * std::size_t(stride)], false) : Rgba8{};
   const int varyings = fragment.shade == ShadeModel::phong ? 4 : layout.varyings;
   detail::setup_line(fragment, grid, wa, wb, flat ? 0 : varyings, state->line_width, flat, color,
-                     chunk);
+                     chunk, extras);
 }
 
 void Renderer::Impl::point(std::uint32_t a, Chunk& chunk, DrawStats& st) {
@@ -737,7 +950,8 @@ void Renderer::Impl::point(std::uint32_t a, Chunk& chunk, DrawStats& st) {
   const float* v = &vertices[std::size_t(a) * std::size_t(layout.stride)];
   constexpr float kToPixels = 1.0f / detail::kSubpixelOne;
   detail::setup_point(fragment, grid, float(w.x) * kToPixels, float(w.y) * kToPixels, w.z,
-                      state->point_size, flat_color(v, false), chunk);
+                      state->point_size, flat_color(v, false), chunk,
+                      layout.fog >= 0 ? v[layout.fog] : 0.0f);
 }
 
 Status Renderer::draw(Framebuffer& target, const RenderState& state, const VertexArrays& arrays,
@@ -824,6 +1038,36 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
   for (Chunk& c : m.chunks)
     c.bins.resize(tiles);
   std::vector<DrawStats> chunk_stats(m.chunks.size());
+  // The line stipple counter runs on along strips and loops: each segment starts where the
+  // one before it ended, one count per pixel along its major axis (as Mesa counts).
+  std::vector<std::uint32_t> stipple_starts;
+  const bool strip = call.mode == Primitive::line_strip || call.mode == Primitive::line_loop;
+  if (m.fragment.line_stipple && strip) {
+    stipple_starts.resize(primitives);
+    std::uint32_t counter = 0;
+    for (std::size_t p = 0; p < primitives; ++p) {
+      stipple_starts[p] = counter;
+      WindowVertex wa, wb;
+      float fa, fb;
+      bool clipped;
+      const std::uint32_t b = p + 1 < n ? id(p + 1) : id(0);
+      if (!m.window_segment(id(p), b, wa, wb, fa, fb, m.scratch[0], clipped)) continue;
+      const double major = double(std::max(std::abs(std::int64_t(wb.x) - wa.x),
+                                           std::abs(std::int64_t(wb.y) - wa.y))) /
+                           detail::kSubpixelOne;
+      counter += std::uint32_t(std::ceil(major));
+    }
+  }
+  auto stipple_start = [&](std::size_t p) -> std::uint32_t {
+    return stipple_starts.empty() ? 0 : stipple_starts[p];
+  };
+  // Edge flags of independent triangles, quads and polygons (strips and fans draw every
+  // edge).
+  const std::uint8_t* const edge_flags = arrays.edge_flags;
+  auto edge_flag = [&](std::uint32_t v) -> std::uint8_t {
+    const std::size_t step = arrays.edge_flag_stride == 0 ? 1 : arrays.edge_flag_stride;
+    return edge_flags[std::size_t(v) * step] != 0 ? 1 : 0;
+  };
   std::vector<std::uint32_t> tile_list;
   std::vector<std::uint8_t> tile_seen(tiles);
   for (std::size_t first_chunk = 0; first_chunk < total_chunks; first_chunk += kBatchChunks) {
@@ -835,6 +1079,7 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
       const std::size_t p0 = (first_chunk + c) * kChunkPrimitives;
       const std::size_t p1 = std::min(primitives, p0 + kChunkPrimitives);
       std::uint32_t ids[4];
+      std::uint8_t flags[4];
       for (std::size_t p = p0; p < p1; ++p) {
         switch (call.mode) {
           case Primitive::points:
@@ -844,20 +1089,25 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
             m.line(id(2 * p), id(2 * p + 1), id(2 * p + 1), chunk, sc, st);
             break;
           case Primitive::line_strip:
-            m.line(id(p), id(p + 1), id(p + 1), chunk, sc, st);
+            m.line(id(p), id(p + 1), id(p + 1), chunk, sc, st, stipple_start(p));
             break;
           case Primitive::line_loop:
             if (p + 1 < n) {
-              m.line(id(p), id(p + 1), id(p + 1), chunk, sc, st);
+              m.line(id(p), id(p + 1), id(p + 1), chunk, sc, st, stipple_start(p));
             } else {
-              m.line(id(p), id(0), id(0), chunk, sc, st);
+              m.line(id(p), id(0), id(0), chunk, sc, st, stipple_start(p));
             }
             break;
           case Primitive::triangles:
             ids[0] = id(3 * p);
             ids[1] = id(3 * p + 1);
             ids[2] = id(3 * p + 2);
-            m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st);
+            if (edge_flags != nullptr) {
+              for (int k = 0; k < 3; ++k)
+                flags[k] = edge_flag(ids[k]);
+            }
+            m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st,
+                                  edge_flags != nullptr ? flags : nullptr);
             break;
           case Primitive::triangle_strip:
             // Odd triangles swap their first two vertices to keep the strip's orientation.
@@ -873,9 +1123,12 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
             m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st);
             break;
           case Primitive::quads:
-            for (int k = 0; k < 4; ++k)
+            for (int k = 0; k < 4; ++k) {
               ids[k] = id(4 * p + std::size_t(k));
-            m.triangle_or_polygon(ids, 4, ids[3], chunk, sc, st);
+              if (edge_flags != nullptr) flags[k] = edge_flag(ids[k]);
+            }
+            m.triangle_or_polygon(ids, 4, ids[3], chunk, sc, st,
+                                  edge_flags != nullptr ? flags : nullptr);
             break;
           case Primitive::quad_strip:
             ids[0] = id(2 * p);
@@ -886,9 +1139,13 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
             break;
           case Primitive::polygon: {
             std::vector<std::uint32_t> all(n);
-            for (std::size_t k = 0; k < n; ++k)
+            std::vector<std::uint8_t> all_flags(edge_flags != nullptr ? n : 0);
+            for (std::size_t k = 0; k < n; ++k) {
               all[k] = id(k);
-            m.triangle_or_polygon(all.data(), int(n), all[0], chunk, sc, st);
+              if (edge_flags != nullptr) all_flags[k] = edge_flag(all[k]);
+            }
+            m.triangle_or_polygon(all.data(), int(n), all[0], chunk, sc, st,
+                                  edge_flags != nullptr ? all_flags.data() : nullptr);
             break;
           }
         }

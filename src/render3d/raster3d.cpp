@@ -286,7 +286,7 @@ std::uint64_t raster_line(const FragmentState& s, const Chunk& chunk, const Line
   const double len2 = double(dx) * double(dx) + double(dy) * double(dy);
   const float* attr = chunk.pool.data() + l.attributes;
   const int w = l.width;
-  const int below = (w - 1) / 2;  // the wide line's run starts this far below the centre
+  constexpr int below = 0;  // setup moved the segment to the run's lowest fragment
   std::uint64_t written = 0;
   // The width-1 fragments may sit up to `below` pixels outside the tile and still widen
   // into it.
@@ -348,11 +348,224 @@ std::uint64_t raster_point(const FragmentState& s, const PointRecord& p, PixelRe
   return written;
 }
 
+// ---------------------------------------------------------------------------------------
+// The general path: every fragment goes through fog, coverage, the alpha test, the depth
+// test, blending or the logic op and the colour mask.
+
+// Float colour of a smooth or Phong fragment (the general path's shade_fragment).
+inline void shade_values(const FragmentState& s, const float* planes, int n, bool perspective,
+                         bool back_facing, float fx, float fy, float (&out)[4]) {
+  float values[16];
+  int first = 0;
+  float scale = 1;
+  if (perspective) {
+    scale = 1.0f / (planes[0] + planes[1] * fx + planes[2] * fy);
+    first = 1;
+  }
+  for (int k = first; k < n; ++k) {
+    const float* p = planes + 3 * k;
+    values[k - first] = (p[0] + p[1] * fx + p[2] * fy) * scale;
+  }
+  if (s.shade == ShadeModel::phong) {
+    const Rgba8 c = lit_fragment(s, values, back_facing);
+    out[0] = c.r / 255.0f;
+    out[1] = c.g / 255.0f;
+    out[2] = c.b / 255.0f;
+    out[3] = c.a / 255.0f;
+    return;
+  }
+  for (int k = 0; k < 4; ++k)
+    out[k] = values[k] + (s.secondary && k < 3 ? values[4 + k] : 0.0f);
+}
+
+inline void to_floats(Rgba8 c, float (&out)[4]) {
+  out[0] = c.r / 255.0f;
+  out[1] = c.g / 255.0f;
+  out[2] = c.b / 255.0f;
+  out[3] = c.a / 255.0f;
+}
+
+// One fragment of the general path at buffer index `at`; true when it was written.
+inline bool general_fragment(const FragmentState& s, std::size_t at, float z, float (&c)[4],
+                             float fog, float coverage) {
+  if (s.fog.enabled) {
+    const float f = s.fog.per_fragment ? fog_factor(s.fog, fog) : std::clamp(fog, 0.0f, 1.0f);
+    for (int k = 0; k < 3; ++k)
+      c[k] = f * std::clamp(c[k], 0.0f, 1.0f) + (1 - f) * s.fog.color[k];
+  }
+  c[3] = std::clamp(c[3], 0.0f, 1.0f) * coverage;
+  if (s.ops.alpha_test && !compare(s.ops.alpha_func, c[3], s.ops.alpha_ref)) return false;
+  if (!depth_stage(s, s.target->depth().data() + at, z)) return false;
+  const std::uint32_t src = std::uint32_t(unorm8(c[0])) | std::uint32_t(unorm8(c[1])) << 8 |
+                            std::uint32_t(unorm8(c[2])) << 16 | std::uint32_t(unorm8(c[3])) << 24;
+  auto* words = reinterpret_cast<std::uint32_t*>(s.target->color().pixels().data());
+  words[at] = combine_word(s.ops, src, words[at]);
+  return true;
+}
+
+// Fraction of the pixel centred at (px, py) inside a disc or a band, from the signed
+// distance d of its centre to the boundary (positive inside): a one-pixel ramp.
+inline float edge_coverage(float d) {
+  return std::clamp(d + 0.5f, 0.0f, 1.0f);
+}
+
+std::uint64_t raster_triangle_general(const FragmentState& s, const Chunk& chunk,
+                                      const TriangleRecord& t, PixelRect clip) {
+  const std::size_t width = std::size_t(s.target->width());
+  const TriangleEdges e = triangle_edges(t.x, t.y);
+  const PixelRect r = intersect(t.box, clip);
+  std::uint64_t written = 0;
+  const float* planes = chunk.pool.data() + t.planes;
+  const float* fog = chunk.pool.data() + t.fog_planes;
+  const int n = t.plane_count;
+  float flat[4];
+  to_floats(t.flat, flat);
+  edge_spans(e, r.ymin, r.ymax, r.xmin, r.xmax,
+             [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
+               const float fy = float(j) + 0.5f - t.oy;
+               const std::uint32_t stipple =
+                   s.polygon_stipple != nullptr ? s.polygon_stipple[j & 31] : 0xFFFFFFFFu;
+               for (std::int64_t i = i0; i <= i1; ++i) {
+                 if (!(stipple >> (i & 31) & 1u)) continue;
+                 const float fx = float(i) + 0.5f - t.ox;
+                 const float z = t.z0 + t.dzdx * fx + t.dzdy * fy;
+                 float c[4] = {flat[0], flat[1], flat[2], flat[3]};
+                 if (s.shade != ShadeModel::flat && n > 0) {
+                   shade_values(s, planes, n, t.perspective, t.back_facing, fx, fy, c);
+                 }
+                 float f = 0;
+                 if (t.has_fog) {
+                   f = (fog[3] + fog[4] * fx + fog[5] * fy) / (fog[0] + fog[1] * fx + fog[2] * fy);
+                 }
+                 const std::size_t at = std::size_t(j) * width + std::size_t(i);
+                 if (general_fragment(s, at, z, c, f, 1)) ++written;
+               }
+             });
+  return written;
+}
+
+bool line_stipple_passes(const FragmentState& s, std::uint32_t counter) {
+  return (s.line_stipple_pattern >> ((counter / std::uint32_t(s.line_stipple_factor)) % 16)) & 1u;
+}
+
+std::uint64_t raster_line_general(const FragmentState& s, const Chunk& chunk, const LineRecord& l,
+                                  PixelRect clip) {
+  const std::size_t width = std::size_t(s.target->width());
+  const std::int64_t dx = std::int64_t(l.xb) - l.xa, dy = std::int64_t(l.yb) - l.ya;
+  const bool x_major = std::abs(dx) >= std::abs(dy);
+  const double len2 = double(dx) * double(dx) + double(dy) * double(dy);
+  const float* attr = chunk.pool.data() + l.attributes;
+  const int w = l.width;
+  constexpr int below = 0;
+  // The stipple counter advances once per pixel along the major axis: the fragment at
+  // parameter u takes count floor(u * length) (Mesa's stipple stage cuts the segment
+  // there).
+  const double steps = double(x_major ? std::abs(dx) : std::abs(dy)) / kSubpixelOne;
+  std::uint64_t written = 0;
+  PixelRect wide = clip;
+  if (x_major) {
+    wide.ymin -= w - 1 - below;
+    wide.ymax += below;
+  } else {
+    wide.xmin -= w - 1 - below;
+    wide.xmax += below;
+  }
+  auto fragment = [&](std::int64_t i, std::int64_t j) {
+    const double px = double(i * kSubpixelOne + kSubpixelHalf) - l.xa;
+    const double py = double(j * kSubpixelOne + kSubpixelHalf) - l.ya;
+    const float t = float(std::clamp((px * dx + py * dy) / len2, 0.0, 1.0));
+    const float z = l.za + t * (l.zb - l.za);
+    const float qa = (1 - t) * l.inv_wa, qb = t * l.inv_wb;
+    const float inv = 1.0f / (qa + qb);
+    float base[4];
+    to_floats(l.flat, base);
+    if (!l.flat_shaded) {
+      float c[8];
+      for (int k = 0; k < l.count; ++k)
+        c[k] = (qa * attr[k] + qb * attr[l.count + k]) * inv;
+      for (int k = 0; k < 4; ++k)
+        base[k] = c[k] + (s.secondary && k < 3 ? c[4 + k] : 0.0f);
+    }
+    const float fog = (qa * l.fog_a + qb * l.fog_b) * inv;
+    for (int k = 0; k < w; ++k) {
+      const std::int64_t fi = x_major ? i : i - below + k;
+      const std::int64_t fj = x_major ? j - below + k : j;
+      if (!clip.contains(fi, fj) || !s.bounds.contains(fi, fj)) continue;
+      float coverage = 1;
+      if (s.line_smooth) {
+        // Distance of the pixel centre to the segment's axis against half the width, and
+        // past the ends.
+        const double qx = double(fi * kSubpixelOne + kSubpixelHalf) - (l.xa + l.shift_x);
+        const double qy = double(fj * kSubpixelOne + kSubpixelHalf) - (l.ya + l.shift_y);
+        const double along = (qx * dx + qy * dy) / std::sqrt(len2);
+        const double across = std::abs(qx * dy - qy * dx) / std::sqrt(len2);
+        const double half = l.smooth_width / 2 * kSubpixelOne;
+        const float side = float((half - across) / kSubpixelOne);
+        const float ends = float(std::min(along, std::sqrt(len2) - along) / kSubpixelOne);
+        coverage = std::min(edge_coverage(side), edge_coverage(ends));
+        if (coverage <= 0) continue;
+      }
+      float c[4] = {base[0], base[1], base[2], base[3]};
+      const std::size_t at = std::size_t(fj) * width + std::size_t(fi);
+      if (general_fragment(s, at, z, c, fog, coverage)) ++written;
+    }
+  };
+  if (!s.line_stipple) {
+    line_fragments(l.xa, l.ya, l.xb, l.yb, wide, fragment);
+    return written;
+  }
+  // Stippled: the runs of set pattern bits become pieces of the segment, each rasterized
+  // as a segment of its own, as Mesa's stipple stage does: count k covers the parameters
+  // [k / length, (k + 1) / length), one count per pixel of the major axis.
+  const int counts = int(std::ceil(steps));
+  auto piece = [&](int from, int to) {
+    const double t0 = from / steps, t1 = std::min(1.0, to / steps);
+    const auto at = [&](std::int32_t a, std::int32_t b, double t) {
+      return std::int32_t(std::lround(a + t * (double(b) - a)));
+    };
+    line_fragments(at(l.xa, l.xb, t0), at(l.ya, l.yb, t0), at(l.xa, l.xb, t1), at(l.ya, l.yb, t1),
+                   wide, fragment);
+  };
+  int run = -1;
+  for (int k = 0; k < counts; ++k) {
+    const bool on = line_stipple_passes(s, l.stipple_start + std::uint32_t(k));
+    if (on && run < 0) run = k;
+    if (!on && run >= 0) {
+      piece(run, k);
+      run = -1;
+    }
+  }
+  if (run >= 0) piece(run, counts);
+  return written;
+}
+
+std::uint64_t raster_point_general(const FragmentState& s, const PointRecord& p, PixelRect clip) {
+  const std::size_t width = std::size_t(s.target->width());
+  const PixelRect r = intersect(p.square, clip);
+  std::uint64_t written = 0;
+  float base[4];
+  to_floats(p.color, base);
+  for (std::int64_t j = r.ymin; j <= r.ymax; ++j) {
+    for (std::int64_t i = r.xmin; i <= r.xmax; ++i) {
+      float coverage = 1;
+      if (p.radius > 0) {
+        const float ddx = float(i) + 0.5f - p.cx, ddy = float(j) + 0.5f - p.cy;
+        coverage = edge_coverage(p.radius - std::sqrt(ddx * ddx + ddy * ddy));
+        if (coverage <= 0) continue;
+      }
+      float c[4] = {base[0], base[1], base[2], base[3]};
+      const std::size_t at = std::size_t(j) * width + std::size_t(i);
+      if (general_fragment(s, at, p.z, c, p.fog, coverage)) ++written;
+    }
+  }
+  return written;
+}
 }  // namespace
 
 bool setup_triangle(const FragmentState& state, const TileGrid& grid,
                     const WindowVertex* const (&vertices)[3], const float* const (&varyings)[3],
-                    int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk) {
+                    int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk,
+                    const float* fog) {
   const WindowVertex& a = *vertices[0];
   const WindowVertex& b = *vertices[1];
   const WindowVertex& c = *vertices[2];
@@ -361,9 +574,12 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid,
   if (area2 == 0) return false;
   const WindowVertex* v[3] = {&a, &b, &c};
   const float* var[3] = {varyings[0], varyings[1], varyings[2]};
+  float fog_values[3] = {0, 0, 0};
+  if (fog != nullptr) std::copy(fog, fog + 3, fog_values);
   if (area2 < 0) {
     std::swap(v[1], v[2]);
     std::swap(var[1], var[2]);
+    std::swap(fog_values[1], fog_values[2]);
   }
   TriangleRecord t;
   for (int k = 0; k < 3; ++k) {
@@ -382,7 +598,7 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid,
   // same planes and by the same expressions the tile rasterizer would use.
   std::int64_t tiny[4][2];
   int tiny_count = -1;
-  if ((t.box.xmax - t.box.xmin + 1) * (t.box.ymax - t.box.ymin + 1) <= 4) {
+  if (!state.general && (t.box.xmax - t.box.xmin + 1) * (t.box.ymax - t.box.ymin + 1) <= 4) {
     tiny_count = 0;
     edge_spans(triangle_edges(t.x, t.y), t.box.ymin, t.box.ymax, t.box.xmin, t.box.xmax,
                [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
@@ -401,7 +617,8 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid,
   t.oy = float(t.y[0]) * kToPixels;
   const bool needs_planes =
       state.depth_test || (state.shade != ShadeModel::flat && varying_count > 0);
-  if (!needs_planes && tiny_count < 0) {  // flat without depth: coverage is all there is
+  if (!needs_planes && tiny_count < 0 &&
+      !(state.general && fog != nullptr)) {  // flat without depth: coverage is all there is
     const std::uint32_t index = std::uint32_t(chunk.triangles.size());
     chunk.triangles.push_back(t);
     bin(grid, t.box, kTriangleRecord << 30 | index, chunk);
@@ -419,6 +636,12 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid,
     t.z0 = zp[0];
     t.dzdx = zp[1];
     t.dzdy = zp[2];
+    if (state.offset_fill) {
+      // GL 1.5 section 3.5.5: factor times the larger depth slope plus units times the
+      // minimum resolvable difference, constant over the polygon.
+      t.z0 += state.offset_factor * std::max(std::abs(t.dzdx), std::abs(t.dzdy)) +
+              state.offset_units * kDepthUnit;
+    }
   }
   t.planes = std::uint32_t(chunk.pool.size());
   if (state.shade != ShadeModel::flat && varying_count > 0) {
@@ -437,6 +660,15 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid,
         plane.fit(var[0][k], var[1][k], var[2][k], out);
       }
     }
+  }
+  if (state.general && fog != nullptr) {
+    t.has_fog = true;
+    t.fog_planes = std::uint32_t(chunk.pool.size());
+    chunk.pool.resize(chunk.pool.size() + 6);
+    float* out = chunk.pool.data() + t.fog_planes;
+    plane.fit(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w, out);
+    plane.fit(fog_values[0] * v[0]->inv_w, fog_values[1] * v[1]->inv_w, fog_values[2] * v[2]->inv_w,
+              out + 3);
   }
   if (tiny_count > 0) {
     const float* planes = chunk.pool.data() + t.planes;
@@ -465,7 +697,7 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid,
 
 void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
                 const WindowVertex& b, int varying_count, double width, bool flat_shaded,
-                Rgba8 flat, Chunk& chunk) {
+                Rgba8 flat, Chunk& chunk, const LineExtras& extras) {
   if (a.x == b.x && a.y == b.y) return;
   LineRecord l;
   l.xa = a.x;
@@ -479,6 +711,29 @@ void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVe
   l.width = std::max(1, int(std::lround(width)));
   l.flat_shaded = flat_shaded || varying_count == 0;
   l.flat = flat;
+  l.fog_a = extras.fog_a;
+  l.fog_b = extras.fog_b;
+  l.stipple_start = extras.stipple_start;
+  if (state.line_smooth) {
+    // The band of the given width with a one-pixel ramp on each side.
+    l.smooth_width = float(std::max(width, 1.0));
+    l.width = int(std::ceil(width)) + 2;
+  }
+  if (l.width > 1) {
+    // GL 1.5 section 3.4.2: a wide line is the width-1 segment moved down (x-major) or
+    // left (y-major) by (w - 1) / 2, each fragment growing into a run of w upward or
+    // rightward.
+    const std::int32_t shift = (l.width - 1) * kSubpixelHalf;
+    if (std::abs(std::int64_t(b.x) - a.x) >= std::abs(std::int64_t(b.y) - a.y)) {
+      l.ya -= shift;
+      l.yb -= shift;
+      l.shift_y = shift;
+    } else {
+      l.xa -= shift;
+      l.xb -= shift;
+      l.shift_x = shift;
+    }
+  }
   const std::int64_t grow = l.width;  // wide lines spread up to width pixels sideways
   PixelRect box{floor_div(std::min(a.x, b.x), kSubpixelOne) - grow,
                 floor_div(std::min(a.y, b.y), kSubpixelOne) - grow,
@@ -498,7 +753,7 @@ void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVe
 }
 
 void setup_point(const FragmentState& state, const TileGrid& grid, float x, float y, float z,
-                 double size, Rgba8 color, Chunk& chunk) {
+                 double size, Rgba8 color, Chunk& chunk, float fog) {
   // GL 1.5 section 3.3: an odd size centres the square on the pixel holding the point, an
   // even size on the nearest pixel corner.
   const std::int64_t w = std::max<std::int64_t>(1, std::llround(size));
@@ -512,7 +767,17 @@ void setup_point(const FragmentState& state, const TileGrid& grid, float x, floa
   }
   PointRecord p;
   p.square = intersect({i0, j0, i0 + w - 1, j0 + w - 1}, state.bounds);
+  if (state.point_smooth) {
+    // A disc of the given diameter centred on the point, with a one-pixel ramp.
+    p.cx = x;
+    p.cy = y;
+    p.radius = float(std::max(size, 1.0) / 2);
+    const std::int64_t reach = std::int64_t(std::ceil(p.radius + 0.5f));
+    const std::int64_t ci = std::int64_t(std::floor(x)), cj = std::int64_t(std::floor(y));
+    p.square = intersect({ci - reach, cj - reach, ci + reach, cj + reach}, state.bounds);
+  }
   if (p.square.empty()) return;
+  p.fog = fog;
   p.z = z;
   p.color = color;
   const std::uint32_t index = std::uint32_t(chunk.points.size());
@@ -526,6 +791,20 @@ std::uint64_t raster_tile(const FragmentState& state, const TileGrid& grid, cons
   std::uint64_t written = 0;
   for (std::uint32_t entry : chunk.bins[std::size_t(tile)]) {
     const std::uint32_t index = entry & ((1u << 30) - 1);
+    if (state.general) {
+      switch (entry >> 30) {
+        case kTriangleRecord:
+          written += raster_triangle_general(state, chunk, chunk.triangles[index], clip);
+          break;
+        case kLineRecord:
+          written += raster_line_general(state, chunk, chunk.lines[index], clip);
+          break;
+        default:
+          written += raster_point_general(state, chunk.points[index], clip);
+          break;
+      }
+      continue;
+    }
     switch (entry >> 30) {
       case kTriangleRecord:
         written += raster_triangle(state, chunk, chunk.triangles[index], clip);

@@ -19,6 +19,7 @@
 
 #include "rastrum/core/image.hpp"
 #include "rastrum/render3d/pipeline.hpp"
+#include "render3d/fragment_ops_p.hpp"
 
 namespace rastrum::render3d::detail {
 
@@ -37,7 +38,24 @@ struct FragmentState {
   ShadeModel shade = ShadeModel::smooth;
   bool secondary = false;                   // smooth: planes 4..7 hold the secondary colour
   const LightingState* lighting = nullptr;  // phong: lit per fragment
+
+  // The general path: fog, alpha test, blending, logic op, colour mask, stipples, polygon
+  // offset, unfilled polygons or smoothing in force. Without them every primitive takes
+  // the plain path (the scissor box is folded into `bounds` for both).
+  bool general = false;
+  FragmentOps ops;
+  FogParams fog;
+  const std::uint32_t* polygon_stipple = nullptr;  // 32 rows, or null when off
+  bool line_stipple = false;
+  int line_stipple_factor = 1;
+  std::uint16_t line_stipple_pattern = 0xFFFF;
+  bool offset_fill = false;  // GL_POLYGON_OFFSET_FILL with the depth test on
+  float offset_factor = 0, offset_units = 0;
+  bool point_smooth = false, line_smooth = false, polygon_smooth = false;
 };
+
+// GL's minimum resolvable difference of a 24-bit depth buffer (the offset's unit).
+inline constexpr float kDepthUnit = 1.0f / float(Framebuffer::kDepthMax);
 
 // A vertex after the divide and the viewport transform.
 struct WindowVertex {
@@ -57,6 +75,9 @@ struct TriangleRecord {
   bool perspective = false;  // plane 0 is 1/w; the others hold attribute / w
   bool back_facing = false;
   Rgba8 flat;  // flat shading: the provoking vertex's colour
+  // General path: planes of 1/w and fog / w (six floats in the pool) when fog is on.
+  bool has_fog = false;
+  std::uint32_t fog_planes = 0;
 };
 
 struct LineRecord {
@@ -68,12 +89,18 @@ struct LineRecord {
   int width = 1;
   bool flat_shaded = true;
   Rgba8 flat;
+  float fog_a = 0, fog_b = 0;             // general path: fog value at each end
+  std::uint32_t stipple_start = 0;        // the line stipple counter at the first vertex
+  float smooth_width = 1;                 // smooth lines: the band's width in pixels
+  std::int32_t shift_x = 0, shift_y = 0;  // how far setup moved a wide line (fixed point)
 };
 
 struct PointRecord {
   PixelRect square;
   float z = 0;
   Rgba8 color;
+  float fog = 0;                     // general path
+  float cx = 0, cy = 0, radius = 0;  // smooth points: the disc
 };
 
 // Records of one chunk of primitives and, per tile, the records touching it in order.
@@ -101,12 +128,18 @@ struct TileGrid {
 // setup_triangle returns whether anything of the triangle can reach a pixel.
 bool setup_triangle(const FragmentState& state, const TileGrid& grid,
                     const WindowVertex* const (&vertices)[3], const float* const (&varyings)[3],
-                    int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk);
+                    int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk,
+                    const float* fog = nullptr);
+// General path extras: the fog values at the ends and the line stipple counter at a.
+struct LineExtras {
+  float fog_a = 0, fog_b = 0;
+  std::uint32_t stipple_start = 0;
+};
 void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
                 const WindowVertex& b, int varying_count, double width, bool flat_shaded,
-                Rgba8 flat, Chunk& chunk);
+                Rgba8 flat, Chunk& chunk, const LineExtras& extras = {});
 void setup_point(const FragmentState& state, const TileGrid& grid, float x, float y, float z,
-                 double size, Rgba8 color, Chunk& chunk);
+                 double size, Rgba8 color, Chunk& chunk, float fog = 0);
 
 // Rasterizes every record of `chunk` binned to `tile`, in order, inside the tile.
 // Returns the number of fragments written.

@@ -7,3 +7,5 @@ target_compile_definitions(render3d_mesh_tests
 rastrum_test(render3d_pipeline_tests SOURCES pipeline_test.cpp LIBS rastrum::render3d)
 # Against Mesa (OSMesa with llvmpipe and softpipe, see tests/support/CMakeLists.txt).
 rastrum_test(render3d_mesa_tests SOURCES mesa_compare_test.cpp LIBS rastrum_mesa_reference)
+# Fog, per-fragment operations and rasterization options, closed forms and against Mesa.
+rastrum_test(render3d_fragment_tests SOURCES fragment_tests.cpp LIBS rastrum_mesa_reference)

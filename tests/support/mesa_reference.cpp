@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -140,6 +141,87 @@ GLenum gl_color_material_mode(r3::ColorMaterialMode m) {
   return GL_AMBIENT_AND_DIFFUSE;
 }
 
+GLenum gl_blend_factor(r3::BlendFactor f) {
+  switch (f) {
+    case r3::BlendFactor::zero:
+      return GL_ZERO;
+    case r3::BlendFactor::one:
+      return GL_ONE;
+    case r3::BlendFactor::src_color:
+      return GL_SRC_COLOR;
+    case r3::BlendFactor::one_minus_src_color:
+      return GL_ONE_MINUS_SRC_COLOR;
+    case r3::BlendFactor::dst_color:
+      return GL_DST_COLOR;
+    case r3::BlendFactor::one_minus_dst_color:
+      return GL_ONE_MINUS_DST_COLOR;
+    case r3::BlendFactor::src_alpha:
+      return GL_SRC_ALPHA;
+    case r3::BlendFactor::one_minus_src_alpha:
+      return GL_ONE_MINUS_SRC_ALPHA;
+    case r3::BlendFactor::dst_alpha:
+      return GL_DST_ALPHA;
+    case r3::BlendFactor::one_minus_dst_alpha:
+      return GL_ONE_MINUS_DST_ALPHA;
+    case r3::BlendFactor::constant_color:
+      return GL_CONSTANT_COLOR;
+    case r3::BlendFactor::one_minus_constant_color:
+      return GL_ONE_MINUS_CONSTANT_COLOR;
+    case r3::BlendFactor::constant_alpha:
+      return GL_CONSTANT_ALPHA;
+    case r3::BlendFactor::one_minus_constant_alpha:
+      return GL_ONE_MINUS_CONSTANT_ALPHA;
+    case r3::BlendFactor::src_alpha_saturate:
+      return GL_SRC_ALPHA_SATURATE;
+  }
+  return GL_ONE;
+}
+
+GLenum gl_blend_equation(r3::BlendEquation e) {
+  switch (e) {
+    case r3::BlendEquation::add:
+      return GL_FUNC_ADD;
+    case r3::BlendEquation::subtract:
+      return GL_FUNC_SUBTRACT;
+    case r3::BlendEquation::reverse_subtract:
+      return GL_FUNC_REVERSE_SUBTRACT;
+    case r3::BlendEquation::min:
+      return GL_MIN;
+    case r3::BlendEquation::max:
+      return GL_MAX;
+  }
+  return GL_FUNC_ADD;
+}
+
+// GL's logic op enums run GL_CLEAR (0x1500) .. GL_SET (0x150F) in LogicOp's order.
+GLenum gl_logic_op(r3::LogicOp op) {
+  return GL_CLEAR + static_cast<GLenum>(op);
+}
+
+GLenum gl_polygon_mode(r3::PolygonMode m) {
+  switch (m) {
+    case r3::PolygonMode::point:
+      return GL_POINT;
+    case r3::PolygonMode::line:
+      return GL_LINE;
+    case r3::PolygonMode::fill:
+      return GL_FILL;
+  }
+  return GL_FILL;
+}
+
+GLenum gl_fog_mode(r3::FogMode m) {
+  switch (m) {
+    case r3::FogMode::linear:
+      return GL_LINEAR;
+    case r3::FogMode::exp:
+      return GL_EXP;
+    case r3::FogMode::exp2:
+      return GL_EXP2;
+  }
+  return GL_EXP;
+}
+
 void enable(GLenum cap, bool on) {
   if (on) {
     glEnable(cap);
@@ -252,6 +334,12 @@ void bind_arrays(const r3::VertexArrays& a, const MesaBuffers* buffers,
   } else {
     glDisableClientState(GL_COLOR_ARRAY);
   }
+  if (a.edge_flags && !buffers) {
+    glEnableClientState(GL_EDGE_FLAG_ARRAY);
+    glEdgeFlagPointer(static_cast<GLsizei>(a.edge_flag_stride), a.edge_flags);
+  } else {
+    glDisableClientState(GL_EDGE_FLAG_ARRAY);
+  }
   if (a.texcoords.data) {
     bind(names[4]);
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
@@ -319,15 +407,31 @@ std::string MesaRenderer::renderer_name() const {
   return name ? name : "";
 }
 
+void MesaRenderer::clear_buffers(const r3::RenderState& state, const r3::ClearRequest& request) {
+  (void)set_state(state);
+  const RgbaF& c = request.color_value;
+  glClearColor(c.r, c.g, c.b, c.a);
+  glClearDepth(request.depth_value);
+  glClear((request.color ? GL_COLOR_BUFFER_BIT : 0u) | (request.depth ? GL_DEPTH_BUFFER_BIT : 0u));
+}
+
 void MesaRenderer::clear(Rgba8 color, double depth) {
   impl_->make_current();
+  // The whole of both buffers whatever the masks and the scissor test.
   GLboolean depth_mask = GL_TRUE;
   glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
+  GLboolean color_mask[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+  glGetBooleanv(GL_COLOR_WRITEMASK, color_mask);
+  const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
   glClearColor(color.r / 255.0f, color.g / 255.0f, color.b / 255.0f, color.a / 255.0f);
   glClearDepth(depth);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDepthMask(depth_mask);
+  glColorMask(color_mask[0], color_mask[1], color_mask[2], color_mask[3]);
+  if (scissor) glEnable(GL_SCISSOR_TEST);
 }
 
 Status MesaRenderer::set_state(const r3::RenderState& s) {
@@ -386,6 +490,55 @@ Status MesaRenderer::set_state(const r3::RenderState& s) {
   enable(GL_CULL_FACE, s.cull);
   glCullFace(gl_faces(s.cull_faces));
   glFrontFace(s.front_face == r3::FrontFace::ccw ? GL_CCW : GL_CW);
+
+  // Rasterization options and per-fragment operations.
+  glPolygonMode(GL_FRONT, gl_polygon_mode(s.polygon_mode_front));
+  glPolygonMode(GL_BACK, gl_polygon_mode(s.polygon_mode_back));
+  enable(GL_POLYGON_OFFSET_FILL, s.polygon_offset.fill);
+  enable(GL_POLYGON_OFFSET_LINE, s.polygon_offset.line);
+  enable(GL_POLYGON_OFFSET_POINT, s.polygon_offset.point);
+  glPolygonOffset(static_cast<GLfloat>(s.polygon_offset.factor),
+                  static_cast<GLfloat>(s.polygon_offset.units));
+  // rastrum's stipple rows hold pixel x at bit x; GL's bytes hold the leftmost pixel in
+  // the most significant bit (GL_UNPACK_LSB_FIRST false).
+  std::array<GLubyte, 128> stipple{};
+  for (int row = 0; row < 32; ++row) {
+    for (int x = 0; x < 32; ++x) {
+      if (s.polygon_stipple[std::size_t(row)] >> x & 1u) {
+        stipple[std::size_t(row * 4 + x / 8)] |= GLubyte(0x80u >> (x % 8));
+      }
+    }
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPolygonStipple(stipple.data());
+  enable(GL_POLYGON_STIPPLE, s.polygon_stipple_enabled);
+  glLineStipple(s.line_stipple_factor, s.line_stipple_pattern);
+  enable(GL_LINE_STIPPLE, s.line_stipple_enabled);
+  enable(GL_POINT_SMOOTH, s.point_smooth);
+  enable(GL_LINE_SMOOTH, s.line_smooth);
+  enable(GL_POLYGON_SMOOTH, s.polygon_smooth);
+
+  enable(GL_FOG, s.fog.enabled);
+  glFogi(GL_FOG_MODE, static_cast<GLint>(gl_fog_mode(s.fog.mode)));
+  glFogf(GL_FOG_DENSITY, static_cast<GLfloat>(s.fog.density));
+  glFogf(GL_FOG_START, static_cast<GLfloat>(s.fog.start));
+  glFogf(GL_FOG_END, static_cast<GLfloat>(s.fog.end));
+  glFogfv(GL_FOG_COLOR, rgba(s.fog.color).data());
+  glHint(GL_FOG_HINT, s.fog.per_fragment ? GL_NICEST : GL_FASTEST);
+
+  enable(GL_SCISSOR_TEST, s.scissor.enabled);
+  glScissor(s.scissor.x, s.scissor.y, std::max(0, s.scissor.width), std::max(0, s.scissor.height));
+  enable(GL_ALPHA_TEST, s.alpha_test);
+  glAlphaFunc(gl_compare(s.alpha_func), static_cast<GLfloat>(s.alpha_ref));
+  enable(GL_BLEND, s.blend.enabled);
+  glBlendFuncSeparate(gl_blend_factor(s.blend.src_rgb), gl_blend_factor(s.blend.dst_rgb),
+                      gl_blend_factor(s.blend.src_alpha), gl_blend_factor(s.blend.dst_alpha));
+  glBlendEquationSeparate(gl_blend_equation(s.blend.equation_rgb),
+                          gl_blend_equation(s.blend.equation_alpha));
+  glBlendColor(s.blend.color.r, s.blend.color.g, s.blend.color.b, s.blend.color.a);
+  enable(GL_COLOR_LOGIC_OP, s.logic_op_enabled);
+  glLogicOp(gl_logic_op(s.logic_op));
+  glColorMask(s.color_mask[0], s.color_mask[1], s.color_mask[2], s.color_mask[3]);
 
   glPointSize(static_cast<GLfloat>(s.point_size));
   glLineWidth(static_cast<GLfloat>(s.line_width));

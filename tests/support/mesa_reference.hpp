@@ -59,6 +59,8 @@ class MesaRenderer {
 
   // glClearColor + glClearDepth + glClear of both buffers (whatever the depth mask).
   void clear(Rgba8 color, double depth = 1.0);
+  // glClear under the state's scissor test, colour mask and depth mask (set_state first).
+  void clear_buffers(const render3d::RenderState& state, const render3d::ClearRequest& request);
 
   // set_state, then submit.
   Status draw(const render3d::RenderState& state, const render3d::VertexArrays& arrays,

@@ -151,6 +151,11 @@ struct VertexArrays {
   FloatArray colors;      // size 3 or 4 (a = 1 filled in)
   ByteArray colors8;      // alternatively, size 3 or 4
   FloatArray texcoords;   // size 1 to 4 (t = 0, r = 0, q = 1 filled in)
+  // glEdgeFlagPointer: one byte per vertex, non-zero when the polygon edge that starts at
+  // the vertex is a boundary edge (drawn in line mode, its vertex in point mode). Read for
+  // independent triangles, quads and polygons; null: every edge is a boundary edge.
+  const std::uint8_t* edge_flags = nullptr;
+  std::size_t edge_flag_stride = 0;  // bytes between vertices (0: tightly packed)
 };
 
 // Vertex data copied once into storage the renderer owns (GL 1.5 buffer objects). It
@@ -162,7 +167,7 @@ class VertexBuffer {
 
  private:
   std::vector<float> positions_, normals_, colors_, texcoords_;
-  std::vector<std::uint8_t> colors8_;
+  std::vector<std::uint8_t> colors8_, edge_flags_;
   VertexArrays view_;
 };
 
