@@ -75,7 +75,7 @@ endif()
 
 # W1, W2, W3 in 3D: render3d's pipeline beside Mesa (OSMesa), driven
 # through the tests' reference renderer (tests/support), in child processes.
-target_sources(rastrum_bench PRIVATE bench_render3d.cpp)
+target_sources(rastrum_bench PRIVATE bench_render3d.cpp child_process.cpp)
 option(RASTRUM_BENCH_WITH_MESA "Use Mesa (OSMesa) as a benchmark anchor when it is found" ON)
 target_compile_definitions(rastrum_bench PRIVATE RASTRUM_RENDER3D_HAS_PIPELINE=1)
 if(RASTRUM_BENCH_WITH_MESA)
@@ -130,4 +130,28 @@ rastrum_warnings(rastrum_w7_input)
 if(BUILD_TESTING OR RASTRUM_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND rastrum_bench --smoke)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+endif()
+
+target_sources(rastrum_bench PRIVATE bench_gl.cpp)
+# Frames through the OpenGL 1.x C API: one program built against rastrum's GL library and
+# against Mesa's OSMesa, each run as a child process by bench_gl.cpp (gears, W1, W3).
+if(TARGET rastrum_gl_shared)
+  add_executable(rastrum_gl_frames gl_frames/gl_frames.cpp child_process.cpp)
+  target_include_directories(rastrum_gl_frames BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include/rastrum-gl)
+  target_include_directories(rastrum_gl_frames PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(rastrum_gl_frames PRIVATE rastrum_gl_shared rastrum::core)
+  rastrum_warnings(rastrum_gl_frames)
+  add_dependencies(rastrum_bench rastrum_gl_frames)
+  target_compile_definitions(rastrum_bench PRIVATE
+    RASTRUM_GL_FRAMES="$<TARGET_FILE:rastrum_gl_frames>")
+  if(RASTRUM_BENCH_WITH_MESA AND BENCH_OSMESA_FOUND)
+    add_executable(mesa_gl_frames gl_frames/gl_frames.cpp child_process.cpp)
+    target_include_directories(mesa_gl_frames PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(mesa_gl_frames PRIVATE RASTRUM_FRAMES_OSMESA)
+    target_link_libraries(mesa_gl_frames PRIVATE ${BENCH_OSMESA_LINK_LIBRARIES} rastrum::core)
+    rastrum_warnings(mesa_gl_frames)
+    add_dependencies(rastrum_bench mesa_gl_frames)
+    target_compile_definitions(rastrum_bench PRIVATE
+      MESA_GL_FRAMES="$<TARGET_FILE:mesa_gl_frames>")
+  endif()
 endif()

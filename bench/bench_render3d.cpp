@@ -13,10 +13,6 @@
 //
 // Checks: every drawing's image is compared with Mesa llvmpipe's (one thread, client
 // arrays), rendered once by a child of its own.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -34,6 +30,7 @@
 #include <utility>
 #include <vector>
 
+#include "child_process.hpp"
 #include "harness.hpp"
 #include "rastrum/core/image.hpp"
 #include "rastrum/render3d/pipeline.hpp"
@@ -44,8 +41,6 @@
 #ifdef RASTRUM_HAVE_MESA
 #include "support/mesa_reference.hpp"
 #endif
-
-extern char** environ;
 
 namespace rastrum_bench {
 
@@ -264,151 +259,20 @@ struct MesaConfig {
   bool vbo = false;
 };
 
-constexpr int kChildIn = 3, kChildOut = 4;  // the child's ends of the two pipes
-
-bool write_all(int fd, const void* data, std::size_t n) {
-  const char* p = static_cast<const char*>(data);
-  while (n > 0) {
-    const ssize_t k = ::write(fd, p, n);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
-    p += k;
-    n -= std::size_t(k);
-  }
-  return true;
-}
-bool read_all(int fd, void* data, std::size_t n) {
-  char* p = static_cast<char*>(data);
-  while (n > 0) {
-    const ssize_t k = ::read(fd, p, n);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
-    p += k;
-    n -= std::size_t(k);
-  }
-  return true;
-}
-bool write_string(int fd, const std::string& s) {
-  const std::uint32_t n = static_cast<std::uint32_t>(s.size());
-  return write_all(fd, &n, sizeof n) && write_all(fd, s.data(), s.size());
-}
-bool read_string(int fd, std::string& s) {
-  std::uint32_t n = 0;
-  if (!read_all(fd, &n, sizeof n) || n > (1u << 20)) return false;
-  s.resize(n);
-  return read_all(fd, s.data(), n);
-}
-
-// A pipe whose ends are above the standard descriptors and the child's 3 and 4, closed on
-// exec unless duplicated onto those.
-bool make_pipe(int fds[2]) {
-  int raw[2];
-  if (::pipe(raw) != 0) return false;
-  for (int k = 0; k < 2; ++k) {
-    fds[k] = ::fcntl(raw[k], F_DUPFD_CLOEXEC, 10);
-    ::close(raw[k]);
-  }
-  return fds[0] >= 0 && fds[1] >= 0;
-}
-
-// One Mesa configuration in a child process, rendering one workload.
-class MesaChild {
+// One Mesa configuration in a child process (this binary again), rendering one workload.
+class MesaChild : public FrameChild {
  public:
-  MesaChild(Which w, const MesaConfig& config) {
-    std::signal(SIGPIPE, SIG_IGN);  // a child that died is reported, not fatal
-    int to_child[2], from_child[2];
-    if (!make_pipe(to_child) || !make_pipe(from_child)) {
-      error_ = "cannot make pipes";
-      return;
-    }
-    std::vector<std::string> env;
-    for (char** e = environ; *e; ++e) {
-      if (std::strncmp(*e, "GALLIUM_DRIVER=", 15) != 0 &&
-          std::strncmp(*e, "LP_NUM_THREADS=", 15) != 0) {
-        env.emplace_back(*e);
-      }
-    }
-    env.push_back("GALLIUM_DRIVER=" + config.driver);
-    if (config.threads > 0) env.push_back("LP_NUM_THREADS=" + std::to_string(config.threads));
-    std::vector<char*> envp;
-    for (std::string& s : env)
-      envp.push_back(s.data());
-    envp.push_back(nullptr);
-    std::string exe = "/proc/self/exe", flag = "--mesa-child", name = workload_name(w),
-                source = config.vbo ? "vbo" : "arrays", size = g_small ? "small" : "full";
-    char* argv[] = {exe.data(), flag.data(), name.data(), source.data(), size.data(), nullptr};
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, to_child[0], kChildIn);
-    posix_spawn_file_actions_adddup2(&actions, from_child[1], kChildOut);
-    const int rc = posix_spawn(&pid_, exe.c_str(), &actions, nullptr, argv, envp.data());
-    posix_spawn_file_actions_destroy(&actions);
-    ::close(to_child[0]);
-    ::close(from_child[1]);
-    to_ = to_child[1];
-    from_ = from_child[0];
-    if (rc != 0) {
-      pid_ = -1;
-      error_ = "cannot start the child process";
-      return;
-    }
-    char status = 0;
-    std::string text;
-    if (!read_all(from_, &status, 1) || !read_string(from_, text)) {
-      error_ = "the child process ended during set-up";
-    } else if (status != 'k') {
-      error_ = text;
-    } else {
-      renderer_ = text;
-    }
-  }
-  ~MesaChild() {
-    if (to_ >= 0) {
-      write_all(to_, "q", 1);
-      ::close(to_);
-    }
-    if (from_ >= 0) ::close(from_);
-    if (pid_ > 0) {
-      int status = 0;
-      ::waitpid(pid_, &status, 0);
-    }
-  }
-  MesaChild(const MesaChild&) = delete;
-  MesaChild& operator=(const MesaChild&) = delete;
-
-  const std::string& error() const { return error_; }
-  const std::string& renderer() const { return renderer_; }
-
-  // One frame, rendered and finished by the child.
-  bool frame() {
-    if (!error_.empty()) return false;
-    char reply = 0;
-    std::string text;
-    if (!write_all(to_, "r", 1) || !read_all(from_, &reply, 1)) {
-      error_ = "the child process died";
-      return false;
-    }
-    if (reply != 'd') {
-      error_ = read_string(from_, text) ? text : "the child process failed";
-      return false;
-    }
-    return true;
-  }
-  std::optional<rastrum::Image> image() {
-    if (!error_.empty()) return std::nullopt;
-    auto img = rastrum::Image::create(kSide, kSide);
-    if (!img || !write_all(to_, "i", 1) ||
-        !read_all(from_, img->pixels().data(), img->pixels().size_bytes())) {
-      error_ = "the child process did not send its image";
-      return std::nullopt;
-    }
-    return std::move(img).value();
-  }
+  MesaChild(Which w, const MesaConfig& config)
+      : FrameChild({"/proc/self/exe", "--mesa-child", workload_name(w),
+                    config.vbo ? "vbo" : "arrays", g_small ? "small" : "full"},
+                   {"GALLIUM_DRIVER", "LP_NUM_THREADS"}, environment(config), kSide, kSide) {}
 
  private:
-  pid_t pid_ = -1;
-  int to_ = -1, from_ = -1;
-  std::string error_, renderer_;
+  static std::vector<std::string> environment(const MesaConfig& config) {
+    std::vector<std::string> env = {"GALLIUM_DRIVER=" + config.driver};
+    if (config.threads > 0) env.push_back("LP_NUM_THREADS=" + std::to_string(config.threads));
+    return env;
+  }
 };
 
 const MesaConfig& reference_config() {
@@ -455,43 +319,47 @@ class MesaDrawing : public Drawing {
 int serve_mesa(Which w, bool vbo) {
   using rastrum::test_support::MesaBuffers;
   using rastrum::test_support::MesaRenderer;
-  const auto fail = [](const std::string& message) {
-    write_all(kChildOut, "e", 1);
-    write_string(kChildOut, message);
-    return 1;
-  };
   const Scene& s = scene(w);
-  auto gl = MesaRenderer::create(kSide, kSide);
-  if (!gl) return fail(gl.error().message);
-  if (rastrum::Status st = gl->set_state(s.state); !st) return fail(st.message());
+  std::optional<MesaRenderer> gl;
   std::optional<MesaBuffers> buffers;
   r3::DrawCall call = s.call();
-  if (vbo) {
-    auto b = gl->upload(s.arrays(), s.indices);
-    if (!b) return fail(b.error().message);
-    buffers = std::move(b).value();
-    call.indices = {};
-  }
-  const auto frame = [&] {
+  const auto frame = [&]() -> std::string {
     gl->clear({0, 0, 0, 255}, 1.0);
     rastrum::Status st = buffers ? gl->submit(*buffers, call) : gl->submit(s.arrays(), call);
     gl->finish();
-    return st;
+    return st ? std::string() : st.message();
   };
-  // One frame untimed: llvmpipe compiles its shaders on the first draw.
-  if (rastrum::Status st = frame(); !st) return fail(st.message());
-  write_all(kChildOut, "k", 1);
-  write_string(kChildOut, gl->renderer_name());
-  for (char request = 0; read_all(kChildIn, &request, 1) && request != 'q';) {
-    if (request == 'r') {
-      if (rastrum::Status st = frame(); !st) return fail(st.message());
-      write_all(kChildOut, "d", 1);
-    } else if (request == 'i') {
-      const rastrum::Image img = gl->read_color();
-      write_all(kChildOut, img.pixels().data(), img.pixels().size_bytes());
+  const auto setup = [&]() -> std::string {
+    auto made = MesaRenderer::create(kSide, kSide);
+    if (!made) return made.error().message;
+    gl.emplace(std::move(made).value());
+    if (rastrum::Status st = gl->set_state(s.state); !st) return st.message();
+    if (vbo) {
+      auto b = gl->upload(s.arrays(), s.indices);
+      if (!b) return b.error().message;
+      buffers = std::move(b).value();
+      call.indices = {};
     }
-  }
-  return 0;
+    // One frame untimed: llvmpipe compiles its shaders on the first draw.
+    return frame();
+  };
+  const auto pixels = [&] {
+    const rastrum::Image img = gl->read_color();
+    const auto bytes = std::as_bytes(img.pixels());
+    std::vector<std::uint8_t> out(bytes.size());
+    std::memcpy(out.data(), bytes.data(), bytes.size());
+    return out;
+  };
+  // The renderer's name is known only after set-up: serve_frames sends it then.
+  std::string name;
+  return serve_frames(
+      name,
+      [&] {
+        std::string e = setup();
+        if (e.empty()) name = gl->renderer_name();
+        return e;
+      },
+      frame, pixels);
 }
 
 const rastrum::Image* llvmpipe_reference(Which w) {

@@ -76,6 +76,7 @@ void register_color_cases();
 void register_dither_cases();
 void register_fractal_cases();
 void register_render3d_cases();
+void register_gl_cases();
 // When this process was started as a child of the benchmark (`--mesa-child ...`, by
 // bench_render3d.cpp), serves the parent and returns the exit status; else returns -1.
 int run_as_child(int argc, char** argv);

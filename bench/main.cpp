@@ -271,6 +271,7 @@ int main(int argc, char** argv) {
   register_dither_cases();
   register_fractal_cases();
   register_render3d_cases();
+  register_gl_cases();
   std::printf(
       "rastrum_bench%s: workloads W1, W2, W4, W5 generated and checked "
       "(W4 shoelace area %.2f px^2)\n",
