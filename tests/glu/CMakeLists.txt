@@ -8,7 +8,8 @@ add_executable(glu_reference_stream reference_stream.cpp quadric_case.cpp gl_rec
 target_link_libraries(glu_reference_stream PRIVATE ${MESA_GLU_LIBRARY})
 rastrum_warnings(glu_reference_stream)
 
-add_executable(glu_reference_render reference_render.cpp quadric_case.cpp render_scene.cpp)
+add_executable(glu_reference_render reference_render.cpp quadric_case.cpp render_scene.cpp
+               osmesa_context.cpp)
 target_link_libraries(glu_reference_render PRIVATE ${MESA_GLU_LIBRARY} PkgConfig::OSMESA)
 rastrum_warnings(glu_reference_render)
 
@@ -19,7 +20,17 @@ target_compile_definitions(glu_stream_tests
 add_dependencies(glu_stream_tests glu_reference_stream)
 
 rastrum_test(glu_tests SOURCES render_test.cpp matrix_test.cpp strings_test.cpp
-             quadric_case.cpp render_scene.cpp LIBS rastrum_glu_objects PkgConfig::OSMESA gmpxx gmp)
+             quadric_case.cpp render_scene.cpp osmesa_context.cpp
+             LIBS rastrum_glu_objects PkgConfig::OSMESA gmpxx gmp)
 target_compile_definitions(glu_tests
   PRIVATE GLU_REFERENCE_RENDER="$<TARGET_FILE:glu_reference_render>")
 add_dependencies(glu_tests glu_reference_render)
+
+# The same pictures through librastrum-glu.so over rastrum's own GL library.
+if(TARGET rastrum_gl_shared)
+  rastrum_test(glu_rastrum_gl_tests SOURCES rastrum_gl_test.cpp quadric_case.cpp render_scene.cpp
+               rastrum_context.cpp LIBS rastrum_glu_shared rastrum_gl_image_compare)
+  target_compile_definitions(glu_rastrum_gl_tests
+    PRIVATE GLU_REFERENCE_RENDER="$<TARGET_FILE:glu_reference_render>")
+  add_dependencies(glu_rastrum_gl_tests glu_reference_render)
+endif()

@@ -26,13 +26,18 @@ class OffscreenContext {
   int height() const { return height_; }
   // RGBA8, rows bottom to top, after glFinish.
   std::vector<std::uint8_t> read_pixels() const;
+  // Whether this kind of context draws textures (render_case binds one for textured cases).
+  static bool has_textures();
 
  private:
   OffscreenContext() = default;
   void* context_ = nullptr;
   int width_ = 0, height_ = 0;
-  std::vector<std::uint8_t> buffer_;
+  std::vector<std::uint8_t> buffer_;  // the colour buffer, where the context needs one
 };
+
+// An 8 x 8 checkerboard as the current GL_TEXTURE_2D, modulating; the context's own.
+void bind_checkerboard_texture();
 
 // Clears the context and draws the case in the fixed scene; returns the quadric's error.
 int render_case(const QuadricCase& q);

@@ -8,11 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "reference_process.hpp"
+#include "mesa_pictures.hpp"
 #include "render_scene.hpp"
 
 namespace {
 
+using glu_test::differing_pixels;
+using glu_test::mesa_pictures;
+using glu_test::Picture;
 using glu_test::QuadricCase;
 
 glu_test::OffscreenContext& context() {
@@ -23,46 +26,12 @@ glu_test::OffscreenContext& context() {
   return *instance;
 }
 
-struct Picture {
-  int error = 0;
-  std::vector<std::uint8_t> pixels;
-};
-
-std::vector<Picture> mesa_pictures(const std::vector<QuadricCase>& cases) {
-  std::string input;
-  for (const QuadricCase& q : cases)
-    input += glu_test::to_line(q) + "\n";
-  std::string error;
-  const std::string output = glu_test::run_reference(GLU_REFERENCE_RENDER, input, error);
-  EXPECT_TRUE(error.empty()) << error;
-  const std::size_t picture_bytes =
-      std::size_t(glu_test::kPictureSize) * glu_test::kPictureSize * 4;
-  std::vector<Picture> pictures;
-  for (std::size_t offset = 0; offset + 4 + picture_bytes <= output.size();
-       offset += 4 + picture_bytes) {
-    Picture picture;
-    const auto* bytes = reinterpret_cast<const unsigned char*>(output.data() + offset);
-    picture.error = int(bytes[0] | bytes[1] << 8 | bytes[2] << 16 | std::uint32_t(bytes[3]) << 24);
-    picture.pixels.assign(bytes + 4, bytes + 4 + picture_bytes);
-    pictures.push_back(std::move(picture));
-  }
-  return pictures;
-}
-
 Picture own_picture(const QuadricCase& q) {
   glu_test::OffscreenContext& target = context();  // made current before drawing
   Picture picture;
   picture.error = glu_test::render_case(q);
   picture.pixels = target.read_pixels();
   return picture;
-}
-
-std::size_t differing_pixels(const std::vector<std::uint8_t>& a,
-                             const std::vector<std::uint8_t>& b) {
-  std::size_t count = 0;
-  for (std::size_t k = 0; k + 4 <= a.size() && k + 4 <= b.size(); k += 4)
-    if (std::memcmp(&a[k], &b[k], 4) != 0) ++count;
-  return count;
 }
 
 std::size_t background_pixels(const std::vector<std::uint8_t>& pixels) {
@@ -76,7 +45,7 @@ std::size_t background_pixels(const std::vector<std::uint8_t>& pixels) {
 
 TEST(GluQuadricPictures, EveryStyleNormalModeOrientationAndTextureMatchesMesaPerPixel) {
   const std::vector<QuadricCase> cases = glu_test::all_mode_cases();
-  const std::vector<Picture> expected = mesa_pictures(cases);
+  const std::vector<Picture> expected = mesa_pictures(GLU_REFERENCE_RENDER, cases);
   ASSERT_EQ(expected.size(), cases.size());
   std::size_t drawn = 0, compared = 0;
   for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -98,7 +67,7 @@ TEST(GluQuadricPictures, EveryStyleNormalModeOrientationAndTextureMatchesMesaPer
 
 TEST(GluQuadricPictures, RefusedArgumentsReportInvalidValueAndDrawNothing) {
   const std::vector<QuadricCase> cases = glu_test::invalid_cases();
-  const std::vector<Picture> expected = mesa_pictures(cases);
+  const std::vector<Picture> expected = mesa_pictures(GLU_REFERENCE_RENDER, cases);
   ASSERT_EQ(expected.size(), cases.size());
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const Picture actual = own_picture(cases[k]);
