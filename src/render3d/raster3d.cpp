@@ -495,14 +495,16 @@ std::uint64_t raster_line_general(const FragmentState& s, const Chunk& chunk, co
       if (s.line_smooth) {
         // Distance of the pixel centre to the segment's axis against half the width, and
         // past the ends.
-        const double qx = double(fi * kSubpixelOne + kSubpixelHalf) - (l.xa + l.shift_x);
-        const double qy = double(fj * kSubpixelOne + kSubpixelHalf) - (l.ya + l.shift_y);
-        const double along = (qx * dx + qy * dy) / std::sqrt(len2);
-        const double across = std::abs(qx * dy - qy * dx) / std::sqrt(len2);
+        const double ax = double(l.axis[2]) - l.axis[0], ay = double(l.axis[3]) - l.axis[1];
+        const double axis_len = std::sqrt(ax * ax + ay * ay);
+        const double qx = double(fi * kSubpixelOne + kSubpixelHalf) - l.axis[0];
+        const double qy = double(fj * kSubpixelOne + kSubpixelHalf) - l.axis[1];
+        const double along = (qx * ax + qy * ay) / axis_len;
+        const double across = std::abs(qx * ay - qy * ax) / axis_len;
         const double half = l.smooth_width / 2 * kSubpixelOne;
         const float side = float((half - across) / kSubpixelOne);
-        const float ends = float(std::min(along, std::sqrt(len2) - along) / kSubpixelOne);
-        coverage = std::min(edge_coverage(side), edge_coverage(ends));
+        const float ends = float(std::min(along, axis_len - along) / kSubpixelOne);
+        coverage = edge_coverage(side) * edge_coverage(ends);
         if (coverage <= 0) continue;
       }
       float c[4] = {base[0], base[1], base[2], base[3]};
@@ -549,9 +551,10 @@ std::uint64_t raster_point_general(const FragmentState& s, const PointRecord& p,
     for (std::int64_t i = r.xmin; i <= r.xmax; ++i) {
       float coverage = 1;
       if (p.radius > 0) {
+        // Smooth points are round, as llvmpipe draws them without multisampling: the
+        // pixels whose centres lie in the disc, fully covered.
         const float ddx = float(i) + 0.5f - p.cx, ddy = float(j) + 0.5f - p.cy;
-        coverage = edge_coverage(p.radius - std::sqrt(ddx * ddx + ddy * ddy));
-        if (coverage <= 0) continue;
+        if (ddx * ddx + ddy * ddy > p.radius * p.radius) continue;
       }
       float c[4] = {base[0], base[1], base[2], base[3]};
       const std::size_t at = std::size_t(j) * width + std::size_t(i);
@@ -715,9 +718,23 @@ void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVe
   l.fog_b = extras.fog_b;
   l.stipple_start = extras.stipple_start;
   if (state.line_smooth) {
-    // The band of the given width with a one-pixel ramp on each side.
+    // The band of the given width with a half-pixel ramp on each side and past each end,
+    // as Mesa's antialiased lines cover: the fragments come from the segment lengthened
+    // by a pixel at both ends and widened by two.
     l.smooth_width = float(std::max(width, 1.0));
     l.width = int(std::ceil(width)) + 2;
+    l.axis[0] = a.x;
+    l.axis[1] = a.y;
+    l.axis[2] = b.x;
+    l.axis[3] = b.y;
+    const double ddx = double(b.x) - a.x, ddy = double(b.y) - a.y;
+    const double len = std::sqrt(ddx * ddx + ddy * ddy);
+    const auto ext_x = std::int32_t(std::lround(ddx / len * kSubpixelOne));
+    const auto ext_y = std::int32_t(std::lround(ddy / len * kSubpixelOne));
+    l.xa -= ext_x;
+    l.ya -= ext_y;
+    l.xb += ext_x;
+    l.yb += ext_y;
   }
   if (l.width > 1) {
     // GL 1.5 section 3.4.2: a wide line is the width-1 segment moved down (x-major) or
@@ -727,11 +744,9 @@ void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVe
     if (std::abs(std::int64_t(b.x) - a.x) >= std::abs(std::int64_t(b.y) - a.y)) {
       l.ya -= shift;
       l.yb -= shift;
-      l.shift_y = shift;
     } else {
       l.xa -= shift;
       l.xb -= shift;
-      l.shift_x = shift;
     }
   }
   const std::int64_t grow = l.width;  // wide lines spread up to width pixels sideways
@@ -772,9 +787,12 @@ void setup_point(const FragmentState& state, const TileGrid& grid, float x, floa
     p.cx = x;
     p.cy = y;
     p.radius = float(std::max(size, 1.0) / 2);
-    const std::int64_t reach = std::int64_t(std::ceil(p.radius + 0.5f));
-    const std::int64_t ci = std::int64_t(std::floor(x)), cj = std::int64_t(std::floor(y));
-    p.square = intersect({ci - reach, cj - reach, ci + reach, cj + reach}, state.bounds);
+    // The pixels whose centres are in the disc's bounding square.
+    const PixelRect box{std::int64_t(std::ceil(x - p.radius - 0.5f)),
+                        std::int64_t(std::ceil(y - p.radius - 0.5f)),
+                        std::int64_t(std::floor(x + p.radius - 0.5f)),
+                        std::int64_t(std::floor(y + p.radius - 0.5f))};
+    p.square = intersect(box, state.bounds);
   }
   if (p.square.empty()) return;
   p.fog = fog;

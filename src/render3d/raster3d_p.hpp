@@ -89,10 +89,10 @@ struct LineRecord {
   int width = 1;
   bool flat_shaded = true;
   Rgba8 flat;
-  float fog_a = 0, fog_b = 0;             // general path: fog value at each end
-  std::uint32_t stipple_start = 0;        // the line stipple counter at the first vertex
-  float smooth_width = 1;                 // smooth lines: the band's width in pixels
-  std::int32_t shift_x = 0, shift_y = 0;  // how far setup moved a wide line (fixed point)
+  float fog_a = 0, fog_b = 0;           // general path: fog value at each end
+  std::uint32_t stipple_start = 0;      // the line stipple counter at the first vertex
+  float smooth_width = 1;               // smooth lines: the band's width in pixels
+  std::int32_t axis[4] = {0, 0, 0, 0};  // smooth lines: the segment as given (fixed point)
 };
 
 struct PointRecord {

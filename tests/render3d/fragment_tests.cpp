@@ -622,6 +622,69 @@ TEST(FragmentVsMesa, StippledAndWideLinesAndLargePoints) {
   }
 }
 
+TEST(FragmentVsMesa, ClippedUnfilledPolygonsWithOffset) {
+  // Triangles reaching past the viewport: the edges clipping adds are not drawn.
+  Rng rng{808};
+  for (int trial = 0; trial < 8; ++trial) {
+    RenderState s = window_state();
+    s.polygon_mode_front = s.polygon_mode_back = trial % 2 ? PolygonMode::line : PolygonMode::point;
+    s.depth_test = true;
+    s.depth_func = CompareFunc::lequal;
+    s.polygon_offset.line = s.polygon_offset.point = true;
+    s.polygon_offset.factor = rng.uniform(-1, 1);
+    s.polygon_offset.units = rng.uniform(-2, 2);
+    s.point_size = 2;
+    s.shade_model = ShadeModel::flat;
+    Scene scene;
+    for (int t = 0; t < 6; ++t) {
+      for (int k = 0; k < 3; ++k) {
+        scene.add(rng.uniform(-40, kSide + 40), rng.uniform(-40, kSide + 40),
+                  rng.uniform(-0.9, 0.9), random_color(rng));
+      }
+    }
+    check_against_mesa({"clipped unfilled polygons", s, scene, 0.01, 0.005});
+  }
+}
+
+TEST(FragmentVsMesa, SmoothPointsAndLines) {
+  Rng rng{909};
+  for (int trial = 0; trial < 6; ++trial) {
+    RenderState s = window_state();
+    s.blend.enabled = true;
+    s.blend.src_rgb = s.blend.src_alpha = BlendFactor::src_alpha;
+    s.blend.dst_rgb = s.blend.dst_alpha = BlendFactor::one_minus_src_alpha;
+    s.shade_model = ShadeModel::flat;
+    Scene scene;
+    for (int k = 0; k < 12; ++k) {
+      scene.add(rng.uniform(4, kSide - 4), rng.uniform(4, kSide - 4), 0,
+                {float(rng.unit()), float(rng.unit()), float(rng.unit()), 1});
+    }
+    s.point_smooth = true;
+    s.point_size = rng.uniform(1, 7);
+    scene.mode = Primitive::points;
+    check_against_mesa({"smooth points", s, scene, 0.01, 0.005});
+    s.point_smooth = false;
+    s.line_smooth = true;
+    s.line_width = rng.uniform(1, 3);
+    scene.mode = Primitive::lines;
+    check_against_mesa({"smooth lines", s, scene, 0.01, 0.002});
+  }
+}
+
+// llvmpipe leaves polygons unchanged under GL_POLYGON_SMOOTH (no coverage without
+// multisampling), and so does rastrum.
+TEST(FragmentVsMesa, SmoothPolygons) {
+  Rng rng{1010};
+  for (int trial = 0; trial < 4; ++trial) {
+    RenderState s = window_state();
+    s.polygon_smooth = true;
+    s.blend.enabled = true;
+    s.blend.src_rgb = s.blend.src_alpha = BlendFactor::src_alpha_saturate;
+    s.blend.dst_rgb = s.blend.dst_alpha = BlendFactor::one;
+    check_against_mesa({"smooth polygons", s, random_triangles(rng, 10), 0.05, 0.02});
+  }
+}
+
 }  // namespace
 }  // namespace rastrum::render3d
 
