@@ -25,5 +25,6 @@ Command add_clip_line_command(CLI::App& program);
 Command add_color_command(CLI::App& program);
 Command add_dither_command(CLI::App& program);
 Command add_ifs_command(CLI::App& program);
+Command add_run_gl_command(CLI::App& program);
 
 }  // namespace rastrum::cli

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   commands.push_back(add_color_command(program));
   commands.push_back(add_dither_command(program));
   commands.push_back(add_ifs_command(program));
+  commands.push_back(add_run_gl_command(program));
 
   try {
     program.parse(argc, argv);
