@@ -1,4 +1,5 @@
 // Context creation, errors, capabilities, immediate mode, matrices and clearing.
+#include <algorithm>
 #include <cmath>
 
 #include "gl/state_p.hpp"
@@ -367,6 +368,10 @@ void Context::End() {
   arrays.normals = {s.normals.data(), 3, 0};
   arrays.colors = {s.colors.data(), 4, 0};
   arrays.texcoords = {s.texcoords.data(), 4, 0};
+  // Edge flags matter only when one is false; without them the pipeline keeps its plain path.
+  if (std::find(s.edge_flags.begin(), s.edge_flags.end(), 0) != s.edge_flags.end()) {
+    arrays.edge_flags = s.edge_flags.data();
+  }
   render3d::DrawCall call;
   call.mode = *primitive_from(s.begin_mode);
   call.first = 0;

@@ -401,6 +401,10 @@ void draw_client_arrays(Context::State& s, render3d::Primitive mode, std::size_t
   if (c.texcoord.enabled && c.texcoord.pointer != nullptr) {
     arrays.texcoords = float_view(c.texcoord, vertices, false, tex);
   }
+  if (c.edge_flag.enabled && c.edge_flag.pointer != nullptr) {
+    arrays.edge_flags = static_cast<const std::uint8_t*>(c.edge_flag.pointer);
+    arrays.edge_flag_stride = std::size_t(c.edge_flag.stride);
+  }
   render3d::DrawCall call;
   call.mode = mode;
   call.first = first;

@@ -733,3 +733,51 @@ TEST(GlContext, ClearHonoursScissorAndColourMask) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(GlContext, EdgeFlagsHideTheInnerEdgesOfLineModePolygons) {
+  // A quad in line mode draws its four sides; two triangles with the diagonal's edges
+  // flagged off must draw the same pixels, from immediate mode and from an edge-flag array.
+  auto quad = make(), flagged = make(), arrays = make();
+  for (auto* c : {quad.get(), flagged.get(), arrays.get()}) {
+    pixel_projection(*c, 64, 64);
+    c->PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    c->Color(1, 1, 1, 1);
+  }
+  const float v[4][2] = {{8, 8}, {56, 10}, {50, 54}, {6, 50}};
+  quad->Begin(GL_QUADS);
+  for (const auto& p : v)
+    quad->Vertex(p[0], p[1], 0, 1);
+  quad->End();
+  // Triangles (0, 1, 2) and (0, 2, 3); the edge from a vertex to the next is flagged at it.
+  const int order[6] = {0, 1, 2, 0, 2, 3};
+  const GLboolean flags[6] = {GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE, GL_TRUE, GL_TRUE};
+  flagged->Begin(GL_TRIANGLES);
+  for (int k = 0; k < 6; ++k) {
+    flagged->EdgeFlag(flags[k]);
+    flagged->Vertex(v[order[k]][0], v[order[k]][1], 0, 1);
+  }
+  flagged->End();
+  EXPECT_EQ(bytes_of(*flagged), bytes_of(*quad));
+  std::vector<float> pos;
+  for (int k : order)
+    pos.insert(pos.end(), {v[k][0], v[k][1]});
+  arrays->EnableClientState(GL_VERTEX_ARRAY);
+  arrays->EnableClientState(GL_EDGE_FLAG_ARRAY);
+  arrays->VertexPointer(2, GL_FLOAT, 0, pos.data());
+  arrays->EdgeFlagPointer(0, flags);
+  arrays->DrawArrays(GL_TRIANGLES, 0, 6);
+  EXPECT_EQ(bytes_of(*arrays), bytes_of(*quad));
+  // Without the flags the diagonal shows.
+  auto plain = make();
+  pixel_projection(*plain, 64, 64);
+  plain->PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  plain->Begin(GL_TRIANGLES);
+  for (int k : order)
+    plain->Vertex(v[k][0], v[k][1], 0, 1);
+  plain->End();
+  EXPECT_NE(bytes_of(*plain), bytes_of(*quad));
+}
+
+}  // namespace
