@@ -443,29 +443,33 @@ void Context::DrawElements(GLenum mode, GLsizei count, GLenum type, const void* 
   }
   if (count < 0) return s.set_error(GL_INVALID_VALUE);
   if (s.refuse_inside_begin_end()) return;
-  std::vector<std::uint32_t> index(static_cast<std::size_t>(count));
-  std::uint32_t max_index = 0;
-  for (GLsizei k = 0; k < count; ++k) {
-    std::uint32_t v = 0;
-    if (type == GL_UNSIGNED_BYTE) {
-      v = static_cast<const GLubyte*>(indices)[k];
-    } else if (type == GL_UNSIGNED_SHORT) {
-      v = static_cast<const GLushort*>(indices)[k];
-    } else {
-      v = static_cast<const GLuint*>(indices)[k];
+  const auto n = static_cast<std::size_t>(count);
+  // Unsigned ints are used where they lie; narrower types are widened. Either way the
+  // largest index bounds the vertices the draw reads, as Mesa finds it for client arrays.
+  std::vector<std::uint32_t> widened;
+  std::span<const std::uint32_t> index;
+  if (type == GL_UNSIGNED_INT) {
+    index = {static_cast<const GLuint*>(indices), n};
+  } else {
+    widened.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      widened[k] = type == GL_UNSIGNED_BYTE ? static_cast<const GLubyte*>(indices)[k]
+                                            : static_cast<const GLushort*>(indices)[k];
     }
-    index[std::size_t(k)] = v;
-    max_index = std::max(max_index, v);
+    index = widened;
   }
+  std::uint32_t max_index = 0;
+  for (const std::uint32_t v : index)
+    max_index = std::max(max_index, v);
   if (s.recording()) {
     Begin(mode);
-    for (std::uint32_t v : index)
+    for (const std::uint32_t v : index)
       ArrayElement(GLint(v));
     End();
     return;
   }
-  if (count == 0) return;
-  draw_client_arrays(s, *primitive, std::size_t(max_index) + 1, 0, index.size(), index);
+  if (n == 0) return;
+  draw_client_arrays(s, *primitive, std::size_t(max_index) + 1, 0, n, index);
 }
 
 }  // namespace rastrum::gl
