@@ -29,6 +29,9 @@ constexpr double kPi = 3.14159265358979323846;
 // bounds the work of one call and the size of the angle tables.
 constexpr int kMaxSubdivisions = 239;
 using AngleTable = std::array<float, kMaxSubdivisions + 1>;
+// Cylinder stacks and disk loops beyond this are drawn as this many (classic GLU has no
+// limit): it bounds one call's work and keeps every loop counter far from overflow.
+constexpr int kMaxRings = 1 << 16;
 
 // The angles are stored in single precision and their sines taken in double, as in
 // classic GLU; the tables hold the results rounded to single precision.
@@ -531,6 +534,7 @@ RASTRUM_GLU_EXPORT void GLAPIENTRY gluCylinder(GLUquadric* quad, GLdouble base, 
                                                GLdouble height, GLint slices, GLint stacks) {
   if (!quad) return;
   if (slices >= kMaxSubdivisions) slices = kMaxSubdivisions;
+  if (stacks > kMaxRings) stacks = kMaxRings;
   if (slices < 2 || stacks < 1 || !(base >= 0.0) || !(top >= 0.0) || !(height >= 0.0)) {
     report(quad, GLU_INVALID_VALUE);
     return;
@@ -543,6 +547,7 @@ RASTRUM_GLU_EXPORT void GLAPIENTRY gluPartialDisk(GLUquadric* quad, GLdouble inn
                                                   GLdouble sweep) {
   if (!quad) return;
   if (slices >= kMaxSubdivisions) slices = kMaxSubdivisions;
+  if (loops > kMaxRings) loops = kMaxRings;
   if (slices < 2 || loops < 1 || !(outer > 0.0) || !(inner >= 0.0) || inner > outer ||
       !std::isfinite(start) || std::isnan(sweep)) {
     report(quad, GLU_INVALID_VALUE);

@@ -129,6 +129,27 @@ std::vector<QuadricCase> all_mode_cases() {
   return cases;
 }
 
+std::vector<QuadricCase> invalid_enum_cases() {
+  std::vector<QuadricCase> cases;
+  const int bad_values[] = {0, GLU_SMOOTH, GLU_FILL, GLU_OUTSIDE, GLU_INSIDE + 1, -1};
+  for (int shape = 0; shape < 4; ++shape)
+    for (int field = 0; field < 3; ++field)
+      for (int bad : bad_values) {
+        QuadricCase q = make(static_cast<Shape>(shape), 0.3, 0.8, 20, 200, 7, 3);
+        q.draw_style = GLU_FILL;
+        q.normals = GLU_SMOOTH;
+        q.orientation = GLU_OUTSIDE;
+        int& mode = field == 0 ? q.draw_style : field == 1 ? q.normals : q.orientation;
+        const bool valid = field == 0   ? (bad >= GLU_POINT && bad <= GLU_SILHOUETTE)
+                           : field == 1 ? (bad >= GLU_SMOOTH && bad <= GLU_NONE)
+                                        : (bad == GLU_OUTSIDE || bad == GLU_INSIDE);
+        if (valid) continue;
+        mode = bad;
+        cases.push_back(q);
+      }
+  return cases;
+}
+
 std::vector<QuadricCase> invalid_cases() {
   std::vector<QuadricCase> cases = {
       make(Shape::sphere, -0.5, 0, 0, 0, 8, 8),

@@ -39,6 +39,9 @@ bool mesa_normals_undefined(const QuadricCase& q);
 // Every style, normal mode, orientation and texture setting for each shape, over a few
 // parametrisations (including the degenerate ones GLU accepts).
 std::vector<QuadricCase> all_mode_cases();
+// Modes GLU refuses (each case sets one bad mode, which GLU reports as GLU_INVALID_ENUM
+// and ignores, keeping the default).
+std::vector<QuadricCase> invalid_enum_cases();
 // Arguments GLU refuses (negative sizes, too few slices, ...).
 std::vector<QuadricCase> invalid_cases();
 

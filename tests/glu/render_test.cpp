@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -18,11 +20,16 @@ using glu_test::mesa_pictures;
 using glu_test::Picture;
 using glu_test::QuadricCase;
 
+// The picture context of this process; the process stops when OSMesa refuses it, since
+// no picture test can run without one.
 glu_test::OffscreenContext& context() {
   static std::string error;
   static auto instance =
       glu_test::OffscreenContext::create(glu_test::kPictureSize, glu_test::kPictureSize, error);
-  if (!instance) ADD_FAILURE() << error;
+  if (!instance) {
+    std::fprintf(stderr, "glu_tests: %s\n", error.c_str());
+    std::abort();
+  }
   return *instance;
 }
 

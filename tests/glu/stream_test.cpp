@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -92,6 +93,16 @@ TEST(GluQuadricStream, RefusedArgumentsMatchMesa) {
   expect_same_as_mesa(glu_test::invalid_cases());
 }
 
+TEST(GluQuadricStream, RefusedModesReportInvalidEnumAndKeepTheDefaultLikeMesa) {
+  const std::vector<QuadricCase> cases = glu_test::invalid_enum_cases();
+  ASSERT_GT(cases.size(), 50u);
+  for (const QuadricCase& q : cases) {
+    EXPECT_EQ(glu_test::draw_quadric(q), GLU_INVALID_ENUM) << glu_test::to_line(q);
+    glu_test::take_calls();
+  }
+  expect_same_as_mesa(cases);
+}
+
 TEST(GluQuadricStream, SeededRandomQuadricsMatchMesa) {
   rastrum::test_support::Rng rng{0x6c75u};
   const int styles[] = {GLU_FILL, GLU_LINE, GLU_POINT, GLU_SILHOUETTE};
@@ -115,6 +126,33 @@ TEST(GluQuadricStream, SeededRandomQuadricsMatchMesa) {
     cases.push_back(q);
   }
   expect_same_as_mesa(cases);
+}
+
+TEST(GluQuadricStream, HugeStackAndLoopCountsAreBounded) {
+  QuadricCase q;
+  q.shape = Shape::partial_disk;
+  q.draw_style = GLU_POINT;
+  q.normals = GLU_NONE;
+  q.orientation = GLU_OUTSIDE;
+  q.a = 0.0;
+  q.b = 1.0;
+  q.c = 0.0;
+  q.d = 90.0;
+  q.slices = 2;
+  q.stacks = std::numeric_limits<int>::max();
+  EXPECT_EQ(glu_test::draw_quadric(q), 0);
+  std::size_t vertices = 0;
+  for (const glu_test::GlCall& call : glu_test::take_calls())
+    vertices += call.name == "vertex";
+  EXPECT_EQ(vertices, 3u * ((1u << 16) + 1));  // three spokes of 2^16 + 1 loops' points
+  q.shape = Shape::cylinder;
+  q.draw_style = GLU_SILHOUETTE;
+  q.a = q.b = q.c = 1.0;
+  EXPECT_EQ(glu_test::draw_quadric(q), 0);
+  vertices = 0;
+  for (const glu_test::GlCall& call : glu_test::take_calls())
+    vertices += call.name == "vertex";
+  EXPECT_EQ(vertices, 2u * 3 + 2u * ((1u << 16) + 1));  // two rings, two side lines
 }
 
 TEST(GluMatrixStream, PerspectiveLookAtOrthoAndPickSendWhatMesaSends) {
