@@ -4,6 +4,9 @@
 #ifndef RASTRUM_GL_RASTRUM_H
 #define RASTRUM_GL_RASTRUM_H
 
+/* Like OSMesa's header, this one brings GL's declarations with it. */
+#include <GL/gl.h>
+
 #if defined(__GNUC__)
 #define RASTRUM_CONTEXT_API __attribute__((visibility("default")))
 #else
