@@ -25,4 +25,14 @@ if(TARGET rastrum_gl_shared)
   target_compile_definitions(run_gl_cli_tests PRIVATE
     RASTRUM_FRAME_WRITER_PATH="$<TARGET_FILE:run_gl_frame_writer>")
   add_dependencies(run_gl_cli_tests run_gl_frame_writer rastrum_gl_shared)
+  if(TARGET rastrum_glut_shared AND TARGET rastrum_glu_shared)
+    add_executable(run_gl_teapot ${PROJECT_SOURCE_DIR}/tests/glapi/programs/spinning_teapot.c)
+    target_link_libraries(run_gl_teapot PRIVATE rastrum_glut_shared rastrum_glu_shared
+                                                rastrum_gl_shared)
+    set_target_properties(run_gl_teapot PROPERTIES C_STANDARD 99 SKIP_BUILD_RPATH ON)
+    rastrum_cli_test(run_gl_glut_cli_tests run_gl_glut_cli_test.cpp rastrum::io)
+    target_compile_definitions(run_gl_glut_cli_tests PRIVATE
+      RASTRUM_TEAPOT_PATH="$<TARGET_FILE:run_gl_teapot>")
+    add_dependencies(run_gl_glut_cli_tests run_gl_teapot)
+  endif()
 endif()
