@@ -25,6 +25,11 @@ for v in programs rastrum_dir mesa_dir compare tolerances work; do
   if [ -z "${!v}" ]; then echo "run_corpus.sh: --${v%_dir} is required" >&2; exit 2; fi
 done
 
+# The runs change directory: every path is made absolute first.
+mkdir -p "$work"
+rastrum_dir=$(realpath "$rastrum_dir") mesa_dir=$(realpath "$mesa_dir")
+compare=$(realpath "$compare") tolerances=$(realpath "$tolerances") work=$(realpath "$work")
+
 # Frames, a fixed clock step and one thread each, so the two builds share the 2 cores and
 # every run is reproducible.
 step_ms=40
