@@ -860,7 +860,11 @@ void Renderer::Impl::unfilled_polygon(PolygonMode mode, const WindowVertex* cons
             detail::to_unorm8(c[2] + (sum ? c[6] : 0.0f)), detail::to_unorm8(c[3])};
   };
   (void)back;
-  for (int k = 0; k < count; ++k) {
+  // The line stipple counter starts at the polygon and runs on along its edges, taken
+  // from the closing edge on, in the order Mesa's unfilled stage draws them.
+  std::uint32_t stipple = 0;
+  for (int step = 0; step < count; ++step) {
+    const int k = step == 0 ? count - 1 : step - 1;
     if (flags != nullptr && flags[k] == 0) continue;  // not the start of a boundary edge
     const int next = k + 1 == count ? 0 : k + 1;
     if (mode == PolygonMode::point) {
@@ -880,6 +884,10 @@ void Renderer::Impl::unfilled_polygon(PolygonMode mode, const WindowVertex* cons
       extras.fog_a = rec[k][fog];
       extras.fog_b = rec[next][fog];
     }
+    extras.stipple_start = stipple;
+    stipple += std::uint32_t(std::ceil(
+        double(std::max(std::abs(std::int64_t(b.x) - a.x), std::abs(std::int64_t(b.y) - a.y))) /
+        detail::kSubpixelOne));
     const int varyings = fragment.shade == ShadeModel::phong ? 4 : layout.varyings;
     detail::setup_line(fragment, grid, a, b, flat_shaded ? 0 : varyings, s.line_width, flat_shaded,
                        flat, chunk, extras);

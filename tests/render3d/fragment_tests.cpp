@@ -646,6 +646,25 @@ TEST(FragmentVsMesa, ClippedUnfilledPolygonsWithOffset) {
   }
 }
 
+TEST(FragmentVsMesa, StippledOutlinesOfPolygons) {
+  // Line mode with a line stipple: the counter starts at each polygon and runs on along
+  // its edges. Independent triangles agree with llvmpipe up to one-pixel shifts; the odd
+  // triangles of strips put the counter elsewhere on some edges in llvmpipe, hence the
+  // looser bound.
+  Rng rng{1111};
+  for (int trial = 0; trial < 6; ++trial) {
+    RenderState s = window_state();
+    s.polygon_mode_front = s.polygon_mode_back = PolygonMode::line;
+    s.line_stipple_enabled = true;
+    s.line_stipple_pattern = std::uint16_t(rng.next());
+    s.line_stipple_factor = int(1 + rng.below(3));
+    s.shade_model = ShadeModel::flat;
+    Scene scene = random_triangles(rng, 8);
+    scene.mode = trial % 2 ? Primitive::triangles : Primitive::triangle_strip;
+    check_against_mesa({"stippled outlines", s, scene, 0.025, 0.025});
+  }
+}
+
 TEST(FragmentVsMesa, SmoothPointsAndLines) {
   Rng rng{909};
   for (int trial = 0; trial < 6; ++trial) {
