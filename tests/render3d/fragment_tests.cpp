@@ -16,6 +16,7 @@
 
 #include "rastrum/render3d/pipeline.hpp"
 #include "rastrum/render3d/transform3d.hpp"
+#include "render3d/clip_p.hpp"
 #include "render3d/fragment_ops_p.hpp"
 #include "support/mesa_reference.hpp"
 #include "support/splitmix.hpp"
@@ -473,6 +474,121 @@ TEST(PolygonMode, LineModeDrawsTheBoundaryEdgesOnly) {
   EXPECT_EQ(fb.color().at(60, 50), white);
 }
 
+TEST(EdgeFlags, ClippingKeepsClippedEdgesAndDropsTheEdgesItAdds) {
+  // A triangle with its apex past x = w: clipping against that plane cuts edges 0 -> 1
+  // and 1 -> 2 and adds an edge along the plane.
+  const float tri[3][4] = {{-0.5f, -0.5f, 0, 1}, {2.0f, 0.0f, 0, 1}, {-0.5f, 0.5f, 0, 1}};
+  std::vector<float> in(&tri[0][0], &tri[0][0] + 12), out, scratch;
+  std::vector<std::uint8_t> flags_out;
+  const std::uint8_t flags[3] = {1, 0, 1};
+  const int n =
+      detail::clip_polygon_with_flags(in.data(), 3, 4, 1u << 1, 0, flags, out, scratch, flags_out);
+  ASSERT_EQ(n, 4);
+  // Vertex 0, the cut of 0 -> 1 (then the new edge along the plane), the cut of 1 -> 2
+  // (the rest of that edge, flag 0), vertex 2 (its closing edge, flag 1).
+  EXPECT_EQ(flags_out[0], 1);
+  EXPECT_EQ(flags_out[1], 0);
+  EXPECT_EQ(flags_out[2], 0);
+  EXPECT_EQ(flags_out[3], 1);
+  // The vertices are clip_polygon's, bit for bit, on random polygons and planes.
+  Rng rng{77};
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int count = 3 + int(rng.below(4));
+    std::vector<float> poly;
+    std::vector<std::uint8_t> f;
+    for (int k = 0; k < count; ++k) {
+      for (int c = 0; c < 3; ++c)
+        poly.push_back(float(rng.uniform(-3, 3)));
+      poly.push_back(float(rng.uniform(0.5, 2)));
+      f.push_back(std::uint8_t(rng.below(2)));
+    }
+    const detail::PlaneMask planes = detail::PlaneMask(rng.below(64));
+    std::vector<float> a, b, sa, sb;
+    std::vector<std::uint8_t> fo;
+    const int na = detail::clip_polygon(poly.data(), count, 4, planes, 0, a, sa);
+    const int nb =
+        detail::clip_polygon_with_flags(poly.data(), count, 4, planes, 0, f.data(), b, sb, fo);
+    ASSERT_EQ(na, nb);
+    for (int k = 0; k < 4 * na; ++k)
+      ASSERT_EQ(a[std::size_t(k)], b[std::size_t(k)]);
+    if (planes == 0) {
+      for (int k = 0; k < count; ++k)
+        EXPECT_EQ(fo[std::size_t(k)], f[std::size_t(k)]);
+    }
+  }
+}
+
+TEST(EdgeFlags, VertexBufferKeepsThemAndLineModeHonoursThem) {
+  Scene q;
+  q.mode = Primitive::polygon;
+  q.add(10.5, 10.5, 0, {1, 1, 1, 1});
+  q.add(60.5, 10.5, 0, {1, 1, 1, 1});
+  q.add(60.5, 50.5, 0, {1, 1, 1, 1});
+  q.add(10.5, 50.5, 0, {1, 1, 1, 1});
+  // Interleaved with a stride of 2 bytes: flags 1, 0, 1, 0.
+  const std::uint8_t strided[8] = {1, 9, 0, 9, 1, 9, 0, 9};
+  VertexArrays a = q.arrays();
+  a.edge_flags = strided;
+  a.edge_flag_stride = 2;
+  VertexBuffer buffer = must(VertexBuffer::create(a));
+  RenderState s = window_state();
+  s.polygon_mode_front = s.polygon_mode_back = PolygonMode::line;
+  Framebuffer direct = must(Framebuffer::create(kSide, kSide));
+  Framebuffer buffered = must(Framebuffer::create(kSide, kSide));
+  Renderer renderer(2);
+  ASSERT_TRUE(renderer.draw(direct, s, a, q.call()).ok());
+  ASSERT_TRUE(renderer.draw(buffered, s, buffer.arrays(), q.call()).ok());
+  EXPECT_TRUE(std::equal(direct.color().pixels().begin(), direct.color().pixels().end(),
+                         buffered.color().pixels().begin()));
+  EXPECT_EQ(direct.color().at(30, 10), kWhite);  // edge 0 -> 1
+  EXPECT_NE(direct.color().at(60, 30), kWhite);  // edge 1 -> 2 is not a boundary
+  EXPECT_EQ(direct.color().at(30, 50), kWhite);  // edge 2 -> 3
+  EXPECT_NE(direct.color().at(10, 30), kWhite);  // edge 3 -> 0 is not a boundary
+}
+
+TEST(Fog, PerVertexLinearFogMatchesPerFragment) {
+  // Linear fog is linear in z_eye, so where no factor is clamped interpolating the factor or
+  // the coordinate gives the same colour up to rounding.
+  Rng rng{31};
+  for (int trial = 0; trial < 20; ++trial) {
+    RenderState s;
+    s.set_viewport_to(kSide, kSide);
+    s.projection = must(gl_frustum(-1, 1, -1, 1, 1, 20));
+    // Start and end outside the triangles' distances: no vertex's factor is clamped.
+    s.fog = {true, FogMode::linear, 1, rng.uniform(0, 1.5), rng.uniform(16, 24), random_color(rng),
+             false};
+    Scene scene;
+    for (int k = 0; k < 3; ++k) {
+      scene.add(rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-14, -2), random_color(rng));
+    }
+    Framebuffer a = must(Framebuffer::create(kSide, kSide));
+    Framebuffer b = must(Framebuffer::create(kSide, kSide));
+    Renderer renderer(2);
+    ASSERT_TRUE(renderer.draw(a, s, scene.arrays(), scene.call()).ok());
+    s.fog.per_fragment = true;
+    ASSERT_TRUE(renderer.draw(b, s, scene.arrays(), scene.call()).ok());
+    EXPECT_EQ(compare(a.color(), b.color()).over1, 0u) << "trial " << trial;
+  }
+}
+
+TEST(ClearBuffers, TheWholeBufferFastPathEqualsTheBoxPath) {
+  Rng rng{41};
+  for (int trial = 0; trial < 20; ++trial) {
+    RenderState s = window_state();
+    ClearRequest r{true, true, random_color(rng), rng.unit()};
+    Framebuffer whole = must(Framebuffer::create(kSide, kSide));
+    Framebuffer boxed = must(Framebuffer::create(kSide, kSide));
+    clear_buffers(whole, s, r);
+    // A scissor box larger than the buffer clears all of it through the row path.
+    s.scissor = {true, -5, -5, kSide + 10, kSide + 10};
+    clear_buffers(boxed, s, r);
+    EXPECT_TRUE(std::equal(whole.color().pixels().begin(), whole.color().pixels().end(),
+                           boxed.color().pixels().begin()));
+    EXPECT_TRUE(std::equal(whole.depth().begin(), whole.depth().end(), boxed.depth().begin()));
+    EXPECT_EQ(whole.depth()[0], std::uint32_t(std::lround(r.depth_value * Framebuffer::kDepthMax)));
+  }
+}
+
 // ---------------------------------------------------------------------------------------
 // Against llvmpipe.
 
@@ -701,6 +817,27 @@ TEST(FragmentVsMesa, SmoothPolygons) {
     s.blend.src_rgb = s.blend.src_alpha = BlendFactor::src_alpha_saturate;
     s.blend.dst_rgb = s.blend.dst_alpha = BlendFactor::one;
     check_against_mesa({"smooth polygons", s, random_triangles(rng, 10), 0.05, 0.02});
+  }
+}
+
+TEST(FragmentVsMesa, TwoSidedLitPolygonsInLineAndPointMode) {
+  Rng rng{1212};
+  for (int trial = 0; trial < 4; ++trial) {
+    RenderState s;
+    s.set_viewport_to(kSide, kSide);
+    s.projection = must(gl_frustum(-1, 1, -1, 1, 1, 20));
+    s.lighting = true;
+    s.light.model.two_side = true;
+    s.light.lights[0].enabled = true;
+    s.light.lights[0].position = {0.3, 0.5, 1, 0};
+    s.light.front.diffuse = {0.9f, 0.3f, 0.2f, 1};
+    s.light.back.diffuse = {0.2f, 0.4f, 0.9f, 1};
+    s.polygon_mode_front = PolygonMode::line;
+    s.polygon_mode_back = trial % 2 ? PolygonMode::point : PolygonMode::line;
+    s.point_size = 2;
+    s.shade_model = trial < 2 ? ShadeModel::smooth : ShadeModel::flat;
+    Scene scene = random_perspective_triangles(rng, 12);
+    check_against_mesa({"two-sided unfilled", s, scene, 0.01, 0.005});
   }
 }
 
