@@ -52,6 +52,7 @@ add_subdirectory(src/color)
 add_subdirectory(src/halftone)
 add_subdirectory(src/plot)
 add_subdirectory(src/scene)
+add_subdirectory(src/glut)
 # librastrum-gl.so, the C face of the gl module; GLU and GLUT link against it.
 if(TARGET rastrum_gl)
   add_subdirectory(src/glapi)
