@@ -38,8 +38,31 @@ GLenum compare_func_to(render3d::CompareFunc f) {
 }
 
 std::optional<render3d::Primitive> primitive_from(GLenum e) {
-  if (e > GL_POLYGON) return std::nullopt;
-  return static_cast<render3d::Primitive>(e);  // same order as GL_POINTS .. GL_POLYGON
+  using P = render3d::Primitive;
+  switch (e) {
+    case GL_POINTS:
+      return P::points;
+    case GL_LINES:
+      return P::lines;
+    case GL_LINE_LOOP:
+      return P::line_loop;
+    case GL_LINE_STRIP:
+      return P::line_strip;
+    case GL_TRIANGLES:
+      return P::triangles;
+    case GL_TRIANGLE_STRIP:
+      return P::triangle_strip;
+    case GL_TRIANGLE_FAN:
+      return P::triangle_fan;
+    case GL_QUADS:
+      return P::quads;
+    case GL_QUAD_STRIP:
+      return P::quad_strip;
+    case GL_POLYGON:
+      return P::polygon;
+    default:
+      return std::nullopt;
+  }
 }
 
 void draw_arrays(Context::State& s, const render3d::VertexArrays& arrays,
@@ -350,6 +373,11 @@ void Context::Begin(GLenum mode) {
   s.colors.clear();
   s.texcoords.clear();
   s.edge_flags.clear();
+  s.material_per_vertex = false;
+  s.vertex_front.clear();
+  s.vertex_back.clear();
+  s.begin_front = s.server.rs.light.front;
+  s.begin_back = s.server.rs.light.back;
 }
 
 void Context::End() {
@@ -376,6 +404,13 @@ void Context::End() {
   call.mode = *primitive_from(s.begin_mode);
   call.first = 0;
   call.count = n;
+  if (s.material_per_vertex && s.server.rs.lighting) {
+    light_immediate_vertices(s);
+    s.server.rs.lighting = false;
+    draw_arrays(s, arrays, call);
+    s.server.rs.lighting = true;
+    return;
+  }
   draw_arrays(s, arrays, call);
 }
 
@@ -394,6 +429,10 @@ void Context::Vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
                      {float(rs.current_texcoord.x), float(rs.current_texcoord.y),
                       float(rs.current_texcoord.z), float(rs.current_texcoord.w)});
   s.edge_flags.push_back(s.server.edge_flag ? 1 : 0);
+  if (s.material_per_vertex) {
+    s.vertex_front.push_back(rs.light.front);
+    s.vertex_back.push_back(rs.light.back);
+  }
 }
 
 void Context::Normal(GLfloat x, GLfloat y, GLfloat z) {

@@ -308,11 +308,16 @@ void Context::Material(GLenum face, GLenum pname, const GLfloat* params) {
   std::array<GLfloat, 4> p{};
   std::copy_n(params, std::max(n, 0), p.begin());
   if (record(s, [=](Context& c) { c.Material(face, pname, p.data()); })) return;
-  // glMaterial is allowed between glBegin and glEnd; it takes effect for the whole
-  // primitive being assembled.
+  // glMaterial is allowed between glBegin and glEnd, from the next vertex on.
   if (!is_face(face) || n == 0) {
     s.set_error(GL_INVALID_ENUM);
     return;
+  }
+  if (s.inside_begin_end && !s.material_per_vertex) {
+    s.material_per_vertex = true;
+    const std::size_t so_far = s.positions.size() / 4;
+    s.vertex_front.assign(so_far, s.begin_front);
+    s.vertex_back.assign(so_far, s.begin_back);
   }
   if (pname == GL_SHININESS && !(p[0] >= 0 && p[0] <= 128)) {
     s.set_error(GL_INVALID_VALUE);
@@ -440,6 +445,41 @@ void Context::ShadeModel(GLenum mode) {
     s.server.rs.shade_model = render3d::ShadeModel::smooth;
   } else {
     s.set_error(GL_INVALID_ENUM);
+  }
+}
+
+void light_immediate_vertices(Context::State& s) {
+  const render3d::RenderState& rs = s.server.rs;
+  const Mat4& mv = s.modelview.top();
+  // Normals go to eye space by the inverse transpose of the modelview.
+  const std::optional<Mat4> inv = render3d::inverse(mv);
+  render3d::LightingState lighting = rs.light;
+  const std::size_t n = s.positions.size() / 4;
+  for (std::size_t v = 0; v < n; ++v) {
+    const float* p = &s.positions[4 * v];
+    const float* q = &s.normals[3 * v];
+    const Vec4 eye = render3d::apply(mv, Vec4{p[0], p[1], p[2], p[3]});
+    Vec3d normal{q[0], q[1], q[2]};
+    if (inv) {
+      const Mat4& m = *inv;
+      normal = {m.m[0][0] * q[0] + m.m[1][0] * q[1] + m.m[2][0] * q[2],
+                m.m[0][1] * q[0] + m.m[1][1] * q[1] + m.m[2][1] * q[2],
+                m.m[0][2] * q[0] + m.m[1][2] * q[1] + m.m[2][2] * q[2]};
+    }
+    if (rs.normalize || rs.rescale_normal) {
+      const double len = std::sqrt(normal.x * normal.x + normal.y * normal.y + normal.z * normal.z);
+      if (len > 0) normal = {normal.x / len, normal.y / len, normal.z / len};
+    }
+    lighting.front = s.vertex_front[v];
+    lighting.back = s.vertex_back[v];
+    float* c = &s.colors[4 * v];
+    const render3d::LitColor lit =
+        render3d::light_vertex(lighting, eye, normal, RgbaF{c[0], c[1], c[2], c[3]}, false);
+    // Without texturing the secondary colour simply adds to the primary.
+    c[0] = std::min(1.0f, lit.primary.r + lit.secondary.r);
+    c[1] = std::min(1.0f, lit.primary.g + lit.secondary.g);
+    c[2] = std::min(1.0f, lit.primary.b + lit.secondary.b);
+    c[3] = lit.primary.a;
   }
 }
 

@@ -116,6 +116,11 @@ struct Context::State {
   GLenum begin_mode = GL_POINTS;
   std::vector<float> positions, normals, colors, texcoords;
   std::vector<std::uint8_t> edge_flags;
+  // glMaterial between glBegin and glEnd changes the material from the next vertex on:
+  // then every vertex keeps the materials in force at it, and the primitive is lit here.
+  bool material_per_vertex = false;
+  render3d::Material begin_front, begin_back;  // the materials at glBegin
+  std::vector<render3d::Material> vertex_front, vertex_back;
 
   // Display lists.
   std::unordered_map<GLuint, std::vector<ListOp>> lists;
@@ -166,6 +171,10 @@ std::optional<render3d::Primitive> primitive_from(GLenum e);
 bool* capability_flag(Context::State& s, GLenum cap);
 // The client array glEnableClientState names, or null.
 ClientArray* client_array_of(Context::State& s, GLenum array);
+
+// Lights the vertices of the current glBegin/glEnd with their own materials and turns
+// their colours into the lit ones (used when glMaterial was called inside).
+void light_immediate_vertices(Context::State& s);
 
 // Draws the arrays through the pipeline with the current state (matrices from the
 // stacks, clip planes from the enabled equations).

@@ -781,3 +781,68 @@ TEST(GlContext, EdgeFlagsHideTheInnerEdgesOfLineModePolygons) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(GlContext, LineStripsStayOpenAndLineLoopsClose) {
+  // Three points of a right angle: the loop draws the hypotenuse, the strip does not.
+  auto strip = make(), loop = make();
+  for (auto* c : {strip.get(), loop.get()})
+    pixel_projection(*c, 64, 64);
+  for (auto [c, mode] : {std::pair{strip.get(), GLenum(GL_LINE_STRIP)},
+                         std::pair{loop.get(), GLenum(GL_LINE_LOOP)}}) {
+    c->Begin(mode);
+    c->Vertex(10.5f, 10.5f, 0, 1);
+    c->Vertex(50.5f, 10.5f, 0, 1);
+    c->Vertex(50.5f, 50.5f, 0, 1);
+    c->End();
+  }
+  // The hypotenuse's midpoint.
+  EXPECT_EQ(strip->framebuffer().color().at(30, 30).r, 0);
+  EXPECT_EQ(loop->framebuffer().color().at(30, 30).r, 255);
+  // Both draw the two legs.
+  EXPECT_EQ(strip->framebuffer().color().at(30, 10).r, 255);
+  EXPECT_EQ(strip->framebuffer().color().at(50, 30).r, 255);
+}
+
+TEST(GlContext, MaterialsBetweenBeginAndEndApplyFromTheNextVertex) {
+  // A lit quad strip whose diffuse colour changes at every pair of vertices, against the
+  // same strip with colour material tracking glColor: the same picture within one level.
+  auto by_material = make(), by_color = make();
+  for (auto* c : {by_material.get(), by_color.get()}) {
+    pixel_projection(*c, 64, 64);
+    c->Enable(GL_LIGHTING);
+    c->Enable(GL_LIGHT0);
+  }
+  by_color->ColorMaterial(GL_FRONT_AND_BACK, GL_DIFFUSE);
+  by_color->Enable(GL_COLOR_MATERIAL);
+  by_material->Begin(GL_QUAD_STRIP);
+  by_color->Begin(GL_QUAD_STRIP);
+  for (int k = 0; k <= 6; ++k) {
+    const GLfloat diffuse[4] = {float(k) / 6, 0.3f, 1 - float(k) / 6, 1};
+    by_material->Material(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+    by_color->Color(diffuse[0], diffuse[1], diffuse[2], diffuse[3]);
+    for (auto* c : {by_material.get(), by_color.get()}) {
+      c->Normal(0, 0, 1);
+      c->Vertex(float(4 + 9 * k), 8, 0, 1);
+      c->Vertex(float(4 + 9 * k), 56, 0, 1);
+    }
+  }
+  by_material->End();
+  by_color->End();
+  const auto a = bytes_of(*by_material), b = bytes_of(*by_color);
+  int max_diff = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    max_diff = std::max(max_diff, std::abs(a[k] - b[k]));
+  EXPECT_LE(max_diff, 1);
+  // The ramp is there: left and right ends differ in red and blue.
+  const auto& img = by_material->framebuffer().color();
+  EXPECT_LT(img.at(6, 30).r, img.at(56, 30).r);
+  EXPECT_GT(img.at(6, 30).b, img.at(56, 30).b);
+  // After glEnd the material is the last one set, as GL keeps it.
+  GLfloat m[4];
+  by_material->GetMaterial(GL_FRONT, GL_DIFFUSE, m);
+  EXPECT_EQ(m[0], 1.0f);
+}
+
+}  // namespace
