@@ -8,3 +8,21 @@ add_test(NAME install_consumer
     -DCXX=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
+
+# The GL front end: installed headers, libraries and pkg-config files, used by C programs.
+if(TARGET rastrum_gl_shared)
+  find_program(RASTRUM_INSTALL_CC NAMES gcc cc REQUIRED)
+  set(install_glut_program "")
+  if(TARGET rastrum_glut_shared AND TARGET rastrum_glu_shared)
+    set(install_glut_program ${PROJECT_SOURCE_DIR}/tests/glapi/programs/spinning_teapot.c)
+  endif()
+  add_test(NAME install_gl_consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DCC=${RASTRUM_INSTALL_CC}
+      -DGL_PROGRAM=${PROJECT_SOURCE_DIR}/tests/glapi/programs/c_api_check.c
+      -DGLUT_PROGRAM=${install_glut_program}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/gl-work
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/install_gl_consumer.cmake)
+  set_tests_properties(install_gl_consumer PROPERTIES TIMEOUT 600)
+endif()
