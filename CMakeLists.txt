@@ -52,12 +52,12 @@ add_subdirectory(src/color)
 add_subdirectory(src/halftone)
 add_subdirectory(src/plot)
 add_subdirectory(src/scene)
-add_subdirectory(src/glut)
 # librastrum-gl.so, the C face of the gl module; GLU and GLUT link against it.
 if(TARGET rastrum_gl)
   add_subdirectory(src/glapi)
 endif()
 add_subdirectory(src/glu)
+add_subdirectory(src/glut)
 
 add_library(rastrum INTERFACE)
 add_library(rastrum::rastrum ALIAS rastrum)
