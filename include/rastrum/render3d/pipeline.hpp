@@ -210,13 +210,15 @@ struct RenderState {
   bool polygon_stipple_enabled = false;
   std::array<std::uint32_t, 32> polygon_stipple = make_full_stipple();
   // GL_LINE_STIPPLE: fragment s of a line (counted along it from its first vertex,
-  // restarting at each line of GL_LINES, kept along strips and loops) is drawn when bit
-  // (s / factor) mod 16 of the pattern is set.
+  // restarting at each line of GL_LINES, kept along strips and loops, and along the edges
+  // of a polygon in line mode) is drawn when bit (s / factor) mod 16 of the pattern is set.
   bool line_stipple_enabled = false;
   int line_stipple_factor = 1;  // 1..256
   std::uint16_t line_stipple_pattern = 0xFFFF;
-  // GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH: the fragment's alpha is multiplied
-  // by its pixel's coverage (used with blending).
+  // GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, as Mesa's llvmpipe draws them
+  // without multisampling: smooth lines multiply the fragment's alpha by its pixel's
+  // coverage (used with blending); smooth points are round (the pixels whose centres lie
+  // in the disc of the point's diameter, alpha unchanged); polygons are unchanged.
   bool point_smooth = false, line_smooth = false, polygon_smooth = false;
 
   // Per-fragment operations.
