@@ -4,6 +4,9 @@
 
 #include <GL/freeglut.h>
 #include <gtest/gtest.h>
+#ifdef RASTRUM_GLUT_TEST_OVER_RASTRUM
+#include <GL/rastrum.h>
+#endif
 
 #include <unistd.h>
 
@@ -22,6 +25,26 @@ inline void clear_glut_environment() {
         "RASTRUM_GLUT_EVENTS", "RASTRUM_GLUT_EVENTS_FILE", "RASTRUM_GLUT_THREADS"}) {
     unsetenv(name);
   }
+}
+
+// The current window's colour buffer, RGBA8 rows bottom to top.
+inline std::vector<unsigned char> read_color_buffer(int width, int height) {
+  glFinish();
+  std::vector<unsigned char> rgba(std::size_t(width) * std::size_t(height) * 4);
+#ifdef RASTRUM_GLUT_TEST_OVER_RASTRUM
+  int buffer_width = 0, buffer_height = 0;
+  const unsigned char* pixels =
+      rastrumGetColorBuffer(rastrumGetCurrentContext(), &buffer_width, &buffer_height);
+  EXPECT_EQ(buffer_width, width);
+  EXPECT_EQ(buffer_height, height);
+  if (pixels && buffer_width == width && buffer_height == height) {
+    std::copy(pixels, pixels + rgba.size(), rgba.begin());
+  }
+#else
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+#endif
+  return rgba;
 }
 
 class GlutTest : public ::testing::Test {

@@ -80,10 +80,7 @@ class Fonts : public GlutTest {
     glColor3f(1, 1, 1);
   }
   std::set<std::pair<int, int>> lit_pixels() {
-    glFinish();
-    std::vector<unsigned char> rgba(std::size_t(kWidth) * kHeight * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    const auto rgba = read_color_buffer(kWidth, kHeight);
     std::set<std::pair<int, int>> lit;
     for (int y = 0; y < kHeight; ++y)
       for (int x = 0; x < kWidth; ++x)

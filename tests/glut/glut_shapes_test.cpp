@@ -51,13 +51,7 @@ class Shapes : public GlutTest {
     glEnable(GL_LIGHT0);
     glEnable(GL_NORMALIZE);
   }
-  std::vector<unsigned char> pixels() {
-    glFinish();
-    std::vector<unsigned char> rgba(std::size_t(kSide) * kSide * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, kSide, kSide, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    return rgba;
-  }
+  std::vector<unsigned char> pixels() { return read_color_buffer(kSide, kSide); }
   int lit() {
     const auto rgba = pixels();
     int count = 0;
