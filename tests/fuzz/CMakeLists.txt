@@ -38,3 +38,13 @@ add_executable(rastrum_fuzz_obj fuzz_obj.cpp)
 target_link_libraries(rastrum_fuzz_obj PRIVATE rastrum::render3d)
 target_link_options(rastrum_fuzz_obj PRIVATE -fsanitize=fuzzer)
 rastrum_warnings(rastrum_fuzz_obj)
+
+#   ./build-fuzz/bin/rastrum_fuzz_glut_events -max_total_time=60 \
+#       CORPUS_COPY tests/fuzz/corpus-glut-events
+add_executable(rastrum_fuzz_glut_events fuzz_glut_events.cpp
+                                        ${PROJECT_SOURCE_DIR}/src/glut/config.cpp)
+target_include_directories(rastrum_fuzz_glut_events PRIVATE ${PROJECT_SOURCE_DIR}/src
+                                                            ${PROJECT_SOURCE_DIR}/include/rastrum-gl)
+target_link_libraries(rastrum_fuzz_glut_events PRIVATE rastrum::core)
+target_link_options(rastrum_fuzz_glut_events PRIVATE -fsanitize=fuzzer)
+rastrum_warnings(rastrum_fuzz_glut_events)
