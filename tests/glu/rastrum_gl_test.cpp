@@ -20,11 +20,11 @@ using glu_test::Picture;
 using glu_test::QuadricCase;
 
 // Filled and point pictures agree with Mesa's up to edge shifts (measured: none left,
-// largest channel difference 1); GL leaves the pixels of wide-angle line ends to the
-// implementation, and rastrum's and llvmpipe's choices differ in a few (measured: at most
-// 30 of the 4096).
+// largest channel difference 1); GL leaves some pixels of line ends to the implementation,
+// and rastrum's and llvmpipe's choices differ in a few (measured: 22 in all the line
+// pictures together).
 constexpr std::int64_t kUnexplainedFilledOrPoints = 0;
-constexpr std::int64_t kUnexplainedLines = 40;
+constexpr std::int64_t kUnexplainedLines = 24;
 
 rastrum::Image to_image(const std::vector<std::uint8_t>& pixels) {
   auto image = rastrum::Image::create(glu_test::kPictureSize, glu_test::kPictureSize);
