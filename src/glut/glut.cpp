@@ -134,9 +134,11 @@ struct State {
   int game_mode_window = 0;
 };
 
+// Never destroyed: a program may call exit() from any callback, and the contexts must not
+// be torn down by static destructors after the GL libraries' own.
 State& state() {
-  static State instance;
-  return instance;
+  static State* instance = new State;
+  return *instance;
 }
 
 [[noreturn]] void fail(int status, const std::string& message) {
