@@ -6,10 +6,10 @@
 
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -20,12 +20,39 @@ std::string read_text(const char* path) {
   return text.str();
 }
 
-std::set<std::string> matches(const std::string& text, const std::regex& pattern) {
-  std::set<std::string> names;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), pattern);
-       it != std::sregex_iterator(); ++it)
-    names.insert((*it)[1].str());
-  return names;
+bool is_word_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+struct Word {
+  std::string text;
+  char before = 0, after = 0;  // the characters around it, spaces skipped after it
+};
+
+// Every identifier-like word of `text` with its neighbours.
+std::vector<Word> words(const std::string& text) {
+  std::vector<Word> found;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (!is_word_char(text[i])) {
+      ++i;
+      continue;
+    }
+    const std::size_t start = i;
+    while (i < text.size() && is_word_char(text[i]))
+      ++i;
+    Word word{text.substr(start, i - start), start > 0 ? text[start - 1] : '\0', 0};
+    std::size_t next = i;
+    while (next < text.size() && text[next] == ' ')
+      ++next;
+    word.after = next < text.size() ? text[next] : '\0';
+    found.push_back(word);
+  }
+  return found;
+}
+
+bool starts_with(const std::string& text, const std::string& prefix) {
+  return text.rfind(prefix, 0) == 0;
 }
 
 // The names `nm -D --defined-only` lists as defined text or data of the library.
@@ -45,16 +72,24 @@ std::set<std::string> exported_symbols() {
   return names;
 }
 
+// The functions a header declares: words starting with `prefix` and followed by '('.
+std::set<std::string> declared_functions(const char* header, const std::string& prefix) {
+  std::set<std::string> names;
+  for (const Word& word : words(read_text(header)))
+    if (starts_with(word.text, prefix) && word.text.size() > prefix.size() && word.after == '(')
+      names.insert(word.text);
+  return names;
+}
+
 std::set<std::string> header_commands(const char* header) {
-  return matches(read_text(header), std::regex(R"(APIENTRY\s+(gl[A-Za-z0-9]+)\s*\()"));
+  return declared_functions(header, "gl");
 }
 
 TEST(Exports, OnlyGlAndContextNames) {
   const std::set<std::string> exported = exported_symbols();
   ASSERT_GT(exported.size(), 200u) << "nm gave nothing usable";
   const std::set<std::string> gl = header_commands(RASTRUM_GL_HEADER);
-  const std::set<std::string> context_api =
-      matches(read_text(RASTRUM_CONTEXT_HEADER), std::regex(R"(\b(rastrum[A-Z][A-Za-z]*)\s*\()"));
+  const std::set<std::string> context_api = declared_functions(RASTRUM_CONTEXT_HEADER, "rastrum");
   EXPECT_EQ(context_api.size(), 7u);
   for (const std::string& name : exported) {
     if (name.rfind("gl", 0) == 0)
@@ -78,7 +113,10 @@ TEST(Exports, TheDocumentedMissingCommandsAreExactlyTheMissingOnes) {
   ASSERT_NE(start, std::string::npos) << "docs/legacy-gl.md has no 'Not yet implemented' part";
   const std::size_t end = doc.find("\n## ", start + 1);
   const std::string section = doc.substr(start, end == std::string::npos ? end : end - start);
-  const std::set<std::string> documented = matches(section, std::regex(R"(`(gl[A-Za-z0-9]+)`)"));
+  std::set<std::string> documented;
+  for (const Word& word : words(section))
+    if (starts_with(word.text, "gl") && word.before == '`' && word.after == '`')
+      documented.insert(word.text);
   std::string expected;
   for (const std::string& name : missing)
     expected += " `" + name + "`";
