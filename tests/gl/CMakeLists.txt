@@ -83,7 +83,8 @@ foreach(program IN LISTS GL_CORPUS_PROGRAMS)
 endforeach()
 set_target_properties(gl_corpus_sources_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                                                          C_EXTENSIONS OFF)
-target_compile_options(gl_corpus_sources_check PRIVATE -Wall -Wextra -Werror)
+set(corpus_c_warnings -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(gl_corpus_sources_check PRIVATE ${corpus_c_warnings})
 
 set(corpus_rastrum_ready FALSE)
 if(TARGET rastrum_glut_shared AND TARGET rastrum_glu_shared AND TARGET rastrum_gl_shared)
@@ -102,6 +103,7 @@ foreach(program IN LISTS GL_CORPUS_PROGRAMS)
                                PRIVATE ${PROJECT_SOURCE_DIR}/include/rastrum-gl)
     target_link_libraries(gl_${program}_rastrum
                           PRIVATE rastrum_glut_shared rastrum_glu_shared rastrum_gl_shared m)
+    target_compile_options(gl_${program}_rastrum PRIVATE ${corpus_c_warnings})
     set_target_properties(gl_${program}_rastrum PROPERTIES
       C_STANDARD 99 OUTPUT_NAME ${program} RUNTIME_OUTPUT_DIRECTORY ${corpus_bin}/rastrum)
   endif()
@@ -109,6 +111,7 @@ foreach(program IN LISTS GL_CORPUS_PROGRAMS)
     add_executable(gl_${program}_mesa programs/${program}.c)
     target_link_libraries(gl_${program}_mesa
                           PRIVATE rastrum_glut_osmesa PkgConfig::CORPUS_GLU PkgConfig::CORPUS_OSMESA m)
+    target_compile_options(gl_${program}_mesa PRIVATE ${corpus_c_warnings})
     set_target_properties(gl_${program}_mesa PROPERTIES
       C_STANDARD 99 OUTPUT_NAME ${program} RUNTIME_OUTPUT_DIRECTORY ${corpus_bin}/mesa)
   endif()
