@@ -577,12 +577,9 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid,
   if (area2 == 0) return false;
   const WindowVertex* v[3] = {&a, &b, &c};
   const float* var[3] = {varyings[0], varyings[1], varyings[2]};
-  float fog_values[3] = {0, 0, 0};
-  if (fog != nullptr) std::copy(fog, fog + 3, fog_values);
   if (area2 < 0) {
     std::swap(v[1], v[2]);
     std::swap(var[1], var[2]);
-    std::swap(fog_values[1], fog_values[2]);
   }
   TriangleRecord t;
   for (int k = 0; k < 3; ++k) {
@@ -665,6 +662,8 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid,
     }
   }
   if (state.general && fog != nullptr) {
+    // The fog values in the order of the vertices (counter-clockwise).
+    const float fog_values[3] = {fog[0], area2 < 0 ? fog[2] : fog[1], area2 < 0 ? fog[1] : fog[2]};
     t.has_fog = true;
     t.fog_planes = std::uint32_t(chunk.pool.size());
     chunk.pool.resize(chunk.pool.size() + 6);
