@@ -13,7 +13,9 @@ struct RastrumContext {
 
 namespace {
 
-thread_local RastrumContext* t_current = nullptr;
+// Initial-exec TLS, as Mesa uses for its current context: one load from the thread pointer
+// instead of a __tls_get_addr call on every gl* entry point.
+[[gnu::tls_model("initial-exec")]] constinit thread_local RastrumContext* t_current = nullptr;
 
 bool size_in_range(int width, int height) {
   return width >= 1 && height >= 1 && width <= rastrum::kMaxImageSide &&
