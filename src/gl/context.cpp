@@ -95,6 +95,7 @@ Result<std::unique_ptr<Context>> Context::create(int width, int height) {
   s.server.viewport = {0, 0, width, height};
   s.server.rs.set_viewport_to(width, height);
   s.server.rs.scissor = {false, 0, 0, width, height};
+  s.server.rs.fog.per_fragment = true;  // GL_FOG_HINT starts at GL_DONT_CARE
   s.framebuffer.clear_color({0, 0, 0, 0});
   s.framebuffer.clear_depth(1.0);
   return context;
@@ -185,7 +186,8 @@ void Context::Hint(GLenum target, GLenum mode) {
       break;
     case GL_FOG_HINT:
       v.fog_hint = mode;
-      v.rs.fog.per_fragment = mode == GL_NICEST;
+      // Per fragment unless the program asks for speed, as Mesa does.
+      v.rs.fog.per_fragment = mode != GL_FASTEST;
       break;
     default:
       s.set_error(GL_INVALID_ENUM);

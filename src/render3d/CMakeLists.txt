@@ -5,6 +5,7 @@ rastrum_module(render3d
     pipeline.cpp
     clip.cpp
     raster3d.cpp
+    raster3d_spans.cpp
     worker_pool.cpp
     lighting.cpp
     mesh.cpp

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "render3d/raster3d_p.hpp"
+#include "render3d/raster3d_spans_p.hpp"
 
 namespace rastrum::render3d::detail {
 
@@ -253,6 +254,23 @@ std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const 
                  std::fill_n(words + std::size_t(j) * width + std::size_t(i0),
                              std::size_t(i1 - i0 + 1), flat_word);
                  written += std::uint64_t(i1 - i0 + 1);
+               });
+    return written;
+  }
+  // Depth-tested flat and Gouraud triangles: the specialised kernels, bit for bit the loop
+  // below.
+  if (const DepthSpanKernel kernel = depth_span_kernel(s, t)) {
+    DepthSpan span;
+    span.t = &t;
+    span.planes = planes;
+    edge_spans(e, r.ymin, r.ymax, r.xmin, r.xmax,
+               [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
+                 span.fy = float(j) + 0.5f - t.oy;
+                 span.i0 = i0;
+                 span.i1 = i1;
+                 span.row = pixels + std::size_t(j) * width;
+                 span.zrow = depth + std::size_t(j) * width;
+                 written += kernel(span);
                });
     return written;
   }
