@@ -2,7 +2,32 @@
 
 #include <algorithm>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 namespace rastrum::render3d::detail {
+
+namespace {
+
+void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
+}
+
+// Spins until `ready()` or until `limit` has passed; true when ready.
+template <class Ready>
+bool spin_until(Ready ready, std::chrono::microseconds limit) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  for (int k = 0;; ++k) {
+    if (ready()) return true;
+    cpu_relax();
+    if ((k & 63) == 63 && std::chrono::steady_clock::now() >= end) return false;
+  }
+}
+
+}  // namespace
 
 WorkerPool::WorkerPool(int threads) {
   for (int w = 1; w < std::max(threads, 1); ++w)
@@ -13,6 +38,7 @@ WorkerPool::~WorkerPool() {
   {
     std::lock_guard lock(mutex_);
     stop_ = true;
+    stop_seen_.store(true, std::memory_order_release);
   }
   start_.notify_all();
   for (std::thread& t : workers_)
@@ -27,23 +53,32 @@ void WorkerPool::work(int worker) {
     (*job_)(task, worker);
     lock.lock();
     ++finished_;
+    run_complete_.store(finished_ == tasks_ && active_ == 0, std::memory_order_release);
   }
 }
 
 void WorkerPool::worker_loop(int worker) {
   std::size_t seen = 0;
   for (;;) {
+    spin_until(
+        [&] {
+          return stop_seen_.load(std::memory_order_acquire) ||
+                 generation_seen_.load(std::memory_order_acquire) != seen;
+        },
+        kSpin);
     {
       std::unique_lock lock(mutex_);
       start_.wait(lock, [&] { return stop_ || generation_ != seen; });
       if (stop_) return;
       seen = generation_;
       ++active_;
+      run_complete_.store(false, std::memory_order_release);
     }
     work(worker);
     {
       std::lock_guard lock(mutex_);
       --active_;
+      run_complete_.store(finished_ == tasks_ && active_ == 0, std::memory_order_release);
     }
     done_.notify_all();
   }
@@ -63,9 +98,12 @@ void WorkerPool::run(std::size_t tasks, const std::function<void(std::size_t, in
     next_ = 0;
     finished_ = 0;
     ++generation_;
+    run_complete_.store(false, std::memory_order_release);
+    generation_seen_.store(generation_, std::memory_order_release);
   }
   start_.notify_all();
   work(0);
+  spin_until([&] { return run_complete_.load(std::memory_order_acquire); }, kSpin);
   std::unique_lock lock(mutex_);
   // Every task finished and no worker still inside `work` (it might otherwise read the
   // next run's counters with this run's job).

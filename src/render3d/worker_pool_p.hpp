@@ -2,8 +2,16 @@
 // calls job(task, worker) for task = 0 .. n - 1, spread over the workers and the calling
 // thread, and returns when every task is done. Tasks are claimed from a shared counter, so
 // which worker runs a task varies; callers make results depend on the task index only.
+//
+// A draw call runs a few short stages back to back, so waking sleeping threads for each
+// would cost more than the work of a small draw: idle workers, and the caller waiting for
+// them, first spin for a short while (kSpin) on atomic copies of the shared state, then
+// sleep on the condition variables. The state itself is only changed under the mutex,
+// and every wait ends with the usual check under it.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -38,6 +46,12 @@ class WorkerPool {
   std::size_t generation_ = 0;
   int active_ = 0;
   bool stop_ = false;
+  // Copies for spinning, written under mutex_: the generation (and stop), and whether the
+  // current run is complete (every task finished, no worker inside `work`).
+  std::atomic<std::size_t> generation_seen_{0};
+  std::atomic<bool> stop_seen_{false};
+  std::atomic<bool> run_complete_{true};
+  static constexpr std::chrono::microseconds kSpin{200};
 };
 
 }  // namespace rastrum::render3d::detail
