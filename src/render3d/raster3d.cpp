@@ -49,28 +49,6 @@ struct PlaneSetup {
   }
 };
 
-bool depth_passes(CompareFunc f, std::uint32_t incoming, std::uint32_t stored) {
-  switch (f) {
-    case CompareFunc::never:
-      return false;
-    case CompareFunc::less:
-      return incoming < stored;
-    case CompareFunc::equal:
-      return incoming == stored;
-    case CompareFunc::lequal:
-      return incoming <= stored;
-    case CompareFunc::greater:
-      return incoming > stored;
-    case CompareFunc::notequal:
-      return incoming != stored;
-    case CompareFunc::gequal:
-      return incoming >= stored;
-    case CompareFunc::always:
-      return true;
-  }
-  return false;
-}
-
 std::uint32_t depth_value(float z) {
   z = z < 0 ? 0 : (z > 1 ? 1 : z);
   // Nearest (z >= 0 here, so truncating z * max + 1/2 rounds; a plain conversion).
@@ -81,7 +59,7 @@ std::uint32_t depth_value(float z) {
 inline bool depth_stage(const FragmentState& s, std::uint32_t* depth, float z) {
   if (!s.depth_test) return true;
   const std::uint32_t incoming = depth_value(z);
-  if (!depth_passes(s.depth_func, incoming, *depth)) return false;
+  if (!compare(s.depth_func, incoming, *depth)) return false;
   if (s.depth_write) *depth = incoming;
   return true;
 }
@@ -162,12 +140,10 @@ std::vector<SmallFiller> small_fillers() {
 
 namespace {
 
-// The colour of a smooth or Phong fragment at (fx, fy) from the reference point: the
-// planes of the attributes (divided by w, with the plane of 1/w first, when perspective).
-// The one evaluation both the tile rasterizer and setup's one-pixel path use.
-inline Rgba8 shade_fragment(const FragmentState& s, const float* planes, int n, bool perspective,
-                            bool back_facing, float fx, float fy) {
-  float values[16];
+// The attributes at (fx, fy) from their planes (divided by w, with the plane of 1/w
+// first, when perspective): n planes give n values, or n - 1 with perspective.
+inline void interpolate_planes(const float* planes, int n, bool perspective, float fx, float fy,
+                               float (&values)[16]) {
   int first = 0;
   float scale = 1;
   if (perspective) {
@@ -178,6 +154,15 @@ inline Rgba8 shade_fragment(const FragmentState& s, const float* planes, int n, 
     const float* p = planes + 3 * k;
     values[k - first] = (p[0] + p[1] * fx + p[2] * fy) * scale;
   }
+}
+
+// The colour of a smooth or Phong fragment at (fx, fy) from the reference point: the
+// planes of the attributes (divided by w, with the plane of 1/w first, when perspective).
+// The one evaluation both the tile rasterizer and setup's one-pixel path use.
+inline Rgba8 shade_fragment(const FragmentState& s, const float* planes, int n, bool perspective,
+                            bool back_facing, float fx, float fy) {
+  float values[16];
+  interpolate_planes(planes, n, perspective, fx, fy, values);
   if (s.shade == ShadeModel::phong) return lit_fragment(s, values, back_facing);
   if (s.secondary) {
     return {to_unorm8(values[0] + values[4]), to_unorm8(values[1] + values[5]),
@@ -374,16 +359,7 @@ std::uint64_t raster_point(const FragmentState& s, const PointRecord& p, PixelRe
 inline void shade_values(const FragmentState& s, const float* planes, int n, bool perspective,
                          bool back_facing, float fx, float fy, float (&out)[4]) {
   float values[16];
-  int first = 0;
-  float scale = 1;
-  if (perspective) {
-    scale = 1.0f / (planes[0] + planes[1] * fx + planes[2] * fy);
-    first = 1;
-  }
-  for (int k = first; k < n; ++k) {
-    const float* p = planes + 3 * k;
-    values[k - first] = (p[0] + p[1] * fx + p[2] * fy) * scale;
-  }
+  interpolate_planes(planes, n, perspective, fx, fy, values);
   if (s.shade == ShadeModel::phong) {
     const Rgba8 c = lit_fragment(s, values, back_facing);
     out[0] = c.r / 255.0f;
