@@ -15,9 +15,15 @@ target_compile_definitions(glapi_tests PRIVATE
   RASTRUM_LEGACY_GL_DOC="${PROJECT_SOURCE_DIR}/docs/legacy-gl.md")
 
 find_program(RASTRUM_GCC NAMES gcc cc REQUIRED)
+# In the sanitizer build the C program is built with the same sanitizers as the library.
+set(RASTRUM_C_SANITIZE_FLAGS "")
+if(RASTRUM_SANITIZE)
+  set(RASTRUM_C_SANITIZE_FLAGS "-fsanitize=address,undefined")
+endif()
 add_test(NAME glapi_c99_program
   COMMAND ${CMAKE_COMMAND}
     -DCC=${RASTRUM_GCC}
+    -DSANITIZE_FLAGS=${RASTRUM_C_SANITIZE_FLAGS}
     -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/programs/c_api_check.c
     -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include/rastrum-gl
     -DLIBRARY_DIR=$<TARGET_FILE_DIR:rastrum_gl_shared>

@@ -16,9 +16,15 @@ if(TARGET rastrum_gl_shared)
   if(TARGET rastrum_glut_shared AND TARGET rastrum_glu_shared)
     set(install_glut_program ${PROJECT_SOURCE_DIR}/tests/glapi/programs/spinning_teapot.c)
   endif()
+  # In the sanitizer build the consumers are built with the same sanitizers as the library.
+  set(install_sanitize_flags "")
+  if(RASTRUM_SANITIZE)
+    set(install_sanitize_flags "-fsanitize=address,undefined")
+  endif()
   add_test(NAME install_gl_consumer
     COMMAND ${CMAKE_COMMAND}
       -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DSANITIZE_FLAGS=${install_sanitize_flags}
       -DCC=${RASTRUM_INSTALL_CC}
       -DGL_PROGRAM=${PROJECT_SOURCE_DIR}/tests/glapi/programs/c_api_check.c
       -DGLUT_PROGRAM=${install_glut_program}
