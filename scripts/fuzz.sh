@@ -18,6 +18,7 @@ targets=(
   "png tests/fuzz/corpus-png tests/fuzz/png.dict 4096"
   "ifs tests/fuzz/corpus-ifs tests/fuzz/scene.dict 2048"
   "obj tests/fuzz/corpus-obj - 4096"
+  "glut_events tests/fuzz/corpus-glut-events - 4096"
 )
 
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DRASTRUM_FUZZ=ON \
