@@ -6,6 +6,7 @@ rastrum_module(render3d
     clip.cpp
     raster3d.cpp
     raster3d_spans.cpp
+    coverage.cpp
     worker_pool.cpp
     lighting.cpp
     mesh.cpp

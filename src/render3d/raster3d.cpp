@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "render3d/coverage_p.hpp"
 #include "render3d/raster3d_p.hpp"
 #include "render3d/raster3d_spans_p.hpp"
 
@@ -406,7 +407,6 @@ inline float edge_coverage(float d) {
 std::uint64_t raster_triangle_general(const FragmentState& s, const Chunk& chunk,
                                       const TriangleRecord& t, PixelRect clip) {
   const std::size_t width = std::size_t(s.target->width());
-  const TriangleEdges e = triangle_edges(t.x, t.y);
   const PixelRect r = intersect(t.box, clip);
   std::uint64_t written = 0;
   const float* planes = chunk.pool.data() + t.planes;
@@ -414,27 +414,43 @@ std::uint64_t raster_triangle_general(const FragmentState& s, const Chunk& chunk
   const int n = t.plane_count;
   float flat[4];
   to_floats(t.flat, flat);
-  edge_spans(e, r.ymin, r.ymax, r.xmin, r.xmax,
-             [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
-               const float fy = float(j) + 0.5f - t.oy;
-               const std::uint32_t stipple =
-                   s.polygon_stipple != nullptr ? s.polygon_stipple[j & 31] : 0xFFFFFFFFu;
-               for (std::int64_t i = i0; i <= i1; ++i) {
-                 if (!(stipple >> (i & 31) & 1u)) continue;
-                 const float fx = float(i) + 0.5f - t.ox;
-                 const float z = t.z0 + t.dzdx * fx + t.dzdy * fy;
-                 float c[4] = {flat[0], flat[1], flat[2], flat[3]};
-                 if (s.shade != ShadeModel::flat && n > 0) {
-                   shade_values(s, planes, n, t.perspective, t.back_facing, fx, fy, c);
-                 }
-                 float f = 0;
-                 if (t.has_fog) {
-                   f = (fog[3] + fog[4] * fx + fog[5] * fy) / (fog[0] + fog[1] * fx + fog[2] * fy);
-                 }
-                 const std::size_t at = std::size_t(j) * width + std::size_t(i);
-                 if (general_fragment(s, at, z, c, f, 1)) ++written;
-               }
-             });
+  // The pixels i0..i1 of row j, each with the alpha factor coverage(i, j).
+  const auto row = [&](std::int64_t j, std::int64_t i0, std::int64_t i1, auto&& coverage) {
+    const float fy = float(j) + 0.5f - t.oy;
+    const std::uint32_t stipple =
+        s.polygon_stipple != nullptr ? s.polygon_stipple[j & 31] : 0xFFFFFFFFu;
+    for (std::int64_t i = i0; i <= i1; ++i) {
+      if (!(stipple >> (i & 31) & 1u)) continue;
+      const float covered = coverage(i, j);
+      if (covered <= 0) continue;
+      const float fx = float(i) + 0.5f - t.ox;
+      const float z = t.z0 + t.dzdx * fx + t.dzdy * fy;
+      float c[4] = {flat[0], flat[1], flat[2], flat[3]};
+      if (s.shade != ShadeModel::flat && n > 0) {
+        shade_values(s, planes, n, t.perspective, t.back_facing, fx, fy, c);
+      }
+      float f = 0;
+      if (t.has_fog) {
+        f = (fog[3] + fog[4] * fx + fog[5] * fy) / (fog[0] + fog[1] * fx + fog[2] * fy);
+      }
+      const std::size_t at = std::size_t(j) * width + std::size_t(i);
+      if (general_fragment(s, at, z, c, f, covered)) ++written;
+    }
+  };
+  if (!s.polygon_smooth) {
+    const auto whole = [](std::int64_t, std::int64_t) { return 1.0f; };
+    edge_spans(triangle_edges(t.x, t.y), r.ymin, r.ymax, r.xmin, r.xmax,
+               [&](std::int64_t j, std::int64_t i0, std::int64_t i1) { row(j, i0, i1, whole); });
+    return written;
+  }
+  // GL_POLYGON_SMOOTH: a fragment for every pixel square the triangle meets (the box holds
+  // them all), its alpha times the area covered. Depth and colour are taken at the pixel
+  // centre, inside the triangle or not, as GL 1.5 section 3.5.6 allows.
+  const auto area = [&](std::int64_t i, std::int64_t j) {
+    return float(triangle_pixel_coverage(t.x, t.y, i, j, kSubpixelOne));
+  };
+  for (std::int64_t j = r.ymin; j <= r.ymax; ++j)
+    row(j, r.xmin, r.xmax, area);
   return written;
 }
 
@@ -545,10 +561,9 @@ std::uint64_t raster_point_general(const FragmentState& s, const PointRecord& p,
     for (std::int64_t i = r.xmin; i <= r.xmax; ++i) {
       float coverage = 1;
       if (p.radius > 0) {
-        // Smooth points are round, as llvmpipe draws them without multisampling: the
-        // pixels whose centres lie in the disc, fully covered.
-        const float ddx = float(i) + 0.5f - p.cx, ddy = float(j) + 0.5f - p.cy;
-        if (ddx * ddx + ddy * ddy > p.radius * p.radius) continue;
+        // A smooth point is a disc: alpha times the area of the pixel square inside it.
+        coverage = float(disc_pixel_coverage(p.cx, p.cy, p.radius, i, j));
+        if (coverage <= 0) continue;
       }
       float c[4] = {base[0], base[1], base[2], base[3]};
       const std::size_t at = std::size_t(j) * width + std::size_t(i);
@@ -585,6 +600,14 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid,
                       last_centre(std::max({t.x[0], t.x[1], t.x[2]})),
                       last_centre(std::max({t.y[0], t.y[1], t.y[2]}))};
   t.box = intersect(box, state.bounds);
+  if (state.polygon_smooth) {
+    // Every pixel square the triangle meets, whether or not it holds a centre.
+    const PixelRect touched{floor_div(std::min({t.x[0], t.x[1], t.x[2]}), kSubpixelOne),
+                            floor_div(std::min({t.y[0], t.y[1], t.y[2]}), kSubpixelOne),
+                            floor_div(std::max({t.x[0], t.x[1], t.x[2]}), kSubpixelOne),
+                            floor_div(std::max({t.y[0], t.y[1], t.y[2]}), kSubpixelOne)};
+    t.box = intersect(touched, state.bounds);
+  }
   if (t.box.empty()) return false;
   // Most triangles of a finely tessellated mesh are about a pixel big: one whose box holds
   // at most four pixels is finished here. Those of its pixels whose centres are inside
@@ -776,15 +799,14 @@ void setup_point(const FragmentState& state, const TileGrid& grid, float x, floa
   PointRecord p;
   p.square = intersect({i0, j0, i0 + w - 1, j0 + w - 1}, state.bounds);
   if (state.point_smooth) {
-    // A disc of the given diameter centred on the point, with a one-pixel ramp.
+    // A disc of the given diameter centred on the point (GL 1.5 section 3.3.1), over the
+    // pixel squares its bounding square meets.
     p.cx = x;
     p.cy = y;
     p.radius = float(std::max(size, 1.0) / 2);
-    // The pixels whose centres are in the disc's bounding square.
-    const PixelRect box{std::int64_t(std::ceil(x - p.radius - 0.5f)),
-                        std::int64_t(std::ceil(y - p.radius - 0.5f)),
-                        std::int64_t(std::floor(x + p.radius - 0.5f)),
-                        std::int64_t(std::floor(y + p.radius - 0.5f))};
+    const PixelRect box{
+        std::int64_t(std::floor(x - p.radius)), std::int64_t(std::floor(y - p.radius)),
+        std::int64_t(std::floor(x + p.radius)), std::int64_t(std::floor(y + p.radius))};
     p.square = intersect(box, state.bounds);
   }
   if (p.square.empty()) return;

@@ -52,6 +52,7 @@ set(GL_CORPUS_PROGRAMS
   matrix_stacks
   normalize_rescale
   points_large_smooth
+  polygons_antialiased
   polygon_mode
   polygon_offset
   polygon_stipple

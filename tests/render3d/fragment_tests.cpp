@@ -781,7 +781,10 @@ TEST(FragmentVsMesa, StippledOutlinesOfPolygons) {
   }
 }
 
-TEST(FragmentVsMesa, SmoothPointsAndLines) {
+// Smooth lines take Mesa's coverage ramp. Smooth points and polygons take the exact area
+// of each pixel square, which llvmpipe does not (it draws them aliased without
+// multisampling): smooth_coverage_test.cpp checks those against closed forms.
+TEST(FragmentVsMesa, SmoothLines) {
   Rng rng{909};
   for (int trial = 0; trial < 6; ++trial) {
     RenderState s = window_state();
@@ -794,29 +797,10 @@ TEST(FragmentVsMesa, SmoothPointsAndLines) {
       scene.add(rng.uniform(4, kSide - 4), rng.uniform(4, kSide - 4), 0,
                 {float(rng.unit()), float(rng.unit()), float(rng.unit()), 1});
     }
-    s.point_smooth = true;
-    s.point_size = rng.uniform(1, 7);
-    scene.mode = Primitive::points;
-    check_against_mesa({"smooth points", s, scene, 0.01, 0.005});
-    s.point_smooth = false;
     s.line_smooth = true;
     s.line_width = rng.uniform(1, 3);
     scene.mode = Primitive::lines;
     check_against_mesa({"smooth lines", s, scene, 0.01, 0.002});
-  }
-}
-
-// llvmpipe leaves polygons unchanged under GL_POLYGON_SMOOTH (no coverage without
-// multisampling), and so does rastrum.
-TEST(FragmentVsMesa, SmoothPolygons) {
-  Rng rng{1010};
-  for (int trial = 0; trial < 4; ++trial) {
-    RenderState s = window_state();
-    s.polygon_smooth = true;
-    s.blend.enabled = true;
-    s.blend.src_rgb = s.blend.src_alpha = BlendFactor::src_alpha_saturate;
-    s.blend.dst_rgb = s.blend.dst_alpha = BlendFactor::one;
-    check_against_mesa({"smooth polygons", s, random_triangles(rng, 10), 0.05, 0.02});
   }
 }
 

@@ -215,10 +215,11 @@ struct RenderState {
   bool line_stipple_enabled = false;
   int line_stipple_factor = 1;  // 1..256
   std::uint16_t line_stipple_pattern = 0xFFFF;
-  // GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, as Mesa's llvmpipe draws them
-  // without multisampling: smooth lines multiply the fragment's alpha by its pixel's
-  // coverage (used with blending); smooth points are round (the pixels whose centres lie
-  // in the disc of the point's diameter, alpha unchanged); polygons are unchanged.
+  // GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH (GL 1.5 sections 3.3.1, 3.4.2,
+  // 3.5.6, without multisampling): a smooth primitive makes a fragment for every pixel
+  // square it meets and multiplies the fragment's alpha by the square's coverage, for
+  // blending. Polygons and points (discs of the point's diameter) take the exact area;
+  // lines take Mesa's one-pixel ramp across the band of the line's width.
   bool point_smooth = false, line_smooth = false, polygon_smooth = false;
 
   // Per-fragment operations.
