@@ -98,12 +98,14 @@ Result<std::unique_ptr<Context>> Context::create(int width, int height) {
   s.server.rs.fog.per_fragment = true;  // GL_FOG_HINT starts at GL_DONT_CARE
   s.framebuffer.clear_color({0, 0, 0, 0});
   s.framebuffer.clear_depth(1.0);
+  s.renderer.set_deferred(true);
   return context;
 }
 
 Status Context::resize(int width, int height) {
   auto fb = render3d::Framebuffer::create(width, height);
   if (!fb) return fb.error();
+  state_->renderer.flush();  // the queue draws into the buffer being replaced
   state_->framebuffer = std::move(*fb);
   state_->framebuffer.clear_color({0, 0, 0, 0});
   state_->framebuffer.clear_depth(1.0);
@@ -114,14 +116,18 @@ Status Context::set_threads(int threads) {
   if (threads < 0 || threads > 256) {
     return make_error("threads must be 0 (automatic) to 256");
   }
+  state_->renderer.flush();
   state_->renderer = render3d::Renderer(threads);
+  state_->renderer.set_deferred(true);
   return {};
 }
 
 render3d::Framebuffer& Context::framebuffer() {
+  state_->renderer.flush();
   return state_->framebuffer;
 }
 const render3d::Framebuffer& Context::framebuffer() const {
+  state_->renderer.flush();
   return state_->framebuffer;
 }
 
@@ -196,10 +202,10 @@ void Context::Hint(GLenum target, GLenum mode) {
 }
 
 void Context::Finish() {
-  (void)state_->refuse_inside_begin_end();
+  if (!state_->refuse_inside_begin_end()) state_->renderer.flush();
 }
 void Context::Flush() {
-  (void)state_->refuse_inside_begin_end();
+  if (!state_->refuse_inside_begin_end()) state_->renderer.flush();
 }
 
 // ---- Capabilities -------------------------------------------------------------------
@@ -695,7 +701,7 @@ void Context::Clear(GLbitfield mask) {
   request.color_value = s.server.clear_color;
   request.depth_value = s.server.clear_depth;
   if (request.color || request.depth) {
-    render3d::clear_buffers(s.framebuffer, s.server.rs, request);
+    s.renderer.clear(s.framebuffer, s.server.rs, request);
   }
 }
 

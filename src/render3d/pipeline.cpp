@@ -8,6 +8,9 @@
 #include <string>
 #include <thread>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #if defined(__SSE__)
 #include <xmmintrin.h>
 #endif
@@ -184,6 +187,8 @@ namespace {
 constexpr std::size_t kVertexBlock = 1024;
 constexpr std::size_t kChunkPrimitives = 1024;
 constexpr std::size_t kBatchChunks = 16;
+// Queued chunks before a flush is forced: bounds the records held (about 64 Ki primitives).
+constexpr std::size_t kMaxPendingChunks = 64;
 
 using V4f = float __attribute__((vector_size(16)));
 
@@ -281,8 +286,37 @@ struct Renderer::Impl {
   std::vector<WindowVertex> window;
   std::vector<PlaneMask> codes;
   std::vector<std::uint8_t> used;
+  // Chunks [0, pending_chunks) hold the queued draws' records; the rest are spare.
   std::vector<Chunk> chunks;
   std::vector<std::uint64_t> counts;
+
+  // The queue of set-up draws and clears waiting for `flush` (GL's order), all for one
+  // target, and the tiles they touch.
+  struct ClearOp {
+    std::int64_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
+    bool color = false, depth = false;
+    std::uint32_t color_word = 0, color_mask = 0, depth_value = 0;
+  };
+  struct PendingOp {
+    bool is_clear = false;
+    FragmentState fragment;
+    std::optional<LightingState> light;  // phong: the lighting the fragments use
+    std::array<std::uint32_t, 32> stipple{};
+    std::size_t chunk_begin = 0, chunk_end = 0;
+    ClearOp clear;
+  };
+  bool deferred = false;
+  std::vector<PendingOp> pending;
+  std::size_t pending_chunks = 0;
+  Framebuffer* pending_target = nullptr;
+  TileGrid pending_grid;
+  std::vector<std::uint32_t> tile_list;
+  std::vector<std::uint8_t> tile_seen, tile_drawn;  // per tile: listed; a draw touches it
+
+  void queue_for(Framebuffer& target);
+  static void clear_tile(Framebuffer& target, const ClearOp& c, PixelRect tile, bool keep_in_cache);
+  void mark_tiles(const std::vector<std::uint32_t>& touched);
+  void flush();
 
   // Each worker's own; aligned so that two workers never share a cache line.
   struct alignas(64) Scratch {
@@ -962,6 +996,192 @@ void Renderer::Impl::point(std::uint32_t a, Chunk& chunk, DrawStats& st) {
                       layout.fog >= 0 ? v[layout.fog] : 0.0f);
 }
 
+void Renderer::Impl::queue_for(Framebuffer& target) {
+  const TileGrid g{(target.width() + detail::kTileSize - 1) / detail::kTileSize,
+                   (target.height() + detail::kTileSize - 1) / detail::kTileSize};
+  if (pending_target != &target || pending_grid.columns != g.columns ||
+      pending_grid.rows != g.rows) {
+    flush();
+    pending_target = &target;
+    pending_grid = g;
+  }
+  tile_seen.resize(std::size_t(g.count()));
+  tile_drawn.resize(std::size_t(g.count()));
+}
+
+void Renderer::Impl::mark_tiles(const std::vector<std::uint32_t>& touched) {
+  for (std::uint32_t t : touched) {
+    tile_drawn[t] = 1;
+    if (!tile_seen[t]) {
+      tile_seen[t] = 1;
+      tile_list.push_back(t);
+    }
+  }
+}
+
+void Renderer::Impl::clear_tile(Framebuffer& target, const ClearOp& c, PixelRect tile,
+                                bool keep_in_cache) {
+  const std::int64_t x0 = std::max(c.x0, tile.xmin), x1 = std::min(c.x1, tile.xmax + 1);
+  const std::int64_t y0 = std::max(c.y0, tile.ymin), y1 = std::min(c.y1, tile.ymax + 1);
+  if (x0 >= x1 || y0 >= y1) return;
+  const std::size_t width = std::size_t(target.width());
+  auto* words = reinterpret_cast<std::uint32_t*>(target.color().pixels().data());
+  const auto fill = [&](std::uint32_t* row, std::uint32_t value) {
+#if defined(__SSE2__)
+    // Rows of whole, aligned 16-byte groups take non-temporal stores.
+    if (!keep_in_cache && (reinterpret_cast<std::uintptr_t>(row + x0) & 15) == 0 &&
+        (x1 - x0) % 4 == 0) {
+      const __m128i v = _mm_set1_epi32(std::int32_t(value));
+      for (std::int64_t i = x0; i < x1; i += 4)
+        _mm_stream_si128(reinterpret_cast<__m128i*>(row + i), v);
+      return;
+    }
+#endif
+    std::fill(row + x0, row + x1, value);
+  };
+  for (std::int64_t j = y0; j < y1; ++j) {
+    if (c.color) {
+      std::uint32_t* row = words + std::size_t(j) * width;
+      if (c.color_mask == 0xFFFFFFFFu) {
+        fill(row, c.color_word);
+      } else {
+        for (std::int64_t i = x0; i < x1; ++i)
+          row[i] = (row[i] & ~c.color_mask) | (c.color_word & c.color_mask);
+      }
+    }
+    if (c.depth) fill(target.depth().data() + std::size_t(j) * width, c.depth_value);
+  }
+#if defined(__SSE2__)
+  if (!keep_in_cache) _mm_sfence();  // streamed stores are ordered before the tile is done
+#endif
+}
+
+void Renderer::Impl::flush() {
+  if (pending.empty()) return;
+  // The fragment states point at the copies the operations hold.
+  for (PendingOp& op : pending) {
+    if (op.is_clear) continue;
+    if (op.light) op.fragment.lighting = &*op.light;
+    if (op.fragment.polygon_stipple != nullptr) op.fragment.polygon_stipple = op.stipple.data();
+  }
+  Framebuffer& target = *pending_target;
+  const TileGrid g = pending_grid;
+  counts.assign(tile_list.size(), 0);
+  // Each tile takes every operation in order, so its colour and depth stay in cache from
+  // the clear through the last draw; which worker runs a tile does not change its bytes.
+  pool.run(tile_list.size(), [&](std::size_t k, int) {
+    const int tile = int(tile_list[k]);
+    const PixelRect r = detail::tile_rect(g, tile);
+    std::uint64_t written = 0;
+    // A clear of a tile that a draw then touches stays in cache for it; one of a tile no
+    // draw touches streams past the cache.
+    const bool keep_in_cache = tile_drawn[std::size_t(tile)] != 0;
+    for (const PendingOp& op : pending) {
+      if (op.is_clear) {
+        clear_tile(target, op.clear, r, keep_in_cache);
+        continue;
+      }
+      for (std::size_t c = op.chunk_begin; c < op.chunk_end; ++c)
+        written += detail::raster_tile(op.fragment, g, chunks[c], tile);
+    }
+    counts[k] = written;
+  });
+  for (std::uint64_t w : counts)
+    stats.fragments += w;
+  for (std::uint32_t t : tile_list) {
+    tile_seen[t] = 0;
+    tile_drawn[t] = 0;
+  }
+  tile_list.clear();
+  for (std::size_t c = 0; c < pending_chunks; ++c) {
+    Chunk& chunk = chunks[c];
+    for (std::uint32_t t : chunk.touched)
+      chunk.bins[t].clear();
+    chunk.touched.clear();
+    chunk.triangles.clear();
+    chunk.lines.clear();
+    chunk.points.clear();
+    chunk.pool.clear();
+  }
+  pending.clear();
+  pending_chunks = 0;
+}
+
+void Renderer::set_deferred(bool on) {
+  if (!on) impl_->flush();
+  impl_->deferred = on;
+}
+
+bool Renderer::deferred() const {
+  return impl_->deferred;
+}
+
+void Renderer::flush() {
+  impl_->flush();
+}
+
+void Renderer::clear(Framebuffer& target, const RenderState& state, const ClearRequest& request) {
+  Impl& m = *impl_;
+  if (!m.deferred || m.pending.empty() || m.pending_target != &target) {
+    // Nothing queued before it: clearing at once streams the whole buffer with the
+    // fastest stores. (Measured: a clear queued and done tile by tile, in cache for the
+    // draws that follow, is slower, for every line is read in before it is overwritten.)
+    m.flush();
+    if (state.scissor.enabled || m.pool.threads() == 1) {
+      clear_buffers(target, state, request);
+      return;
+    }
+    // The whole buffer, in one band of rows per thread (measured faster than one thread
+    // streaming it all).
+    const int bands = m.pool.threads();
+    m.pool.run(std::size_t(bands), [&](std::size_t band, int) {
+      RenderState banded = state;
+      const int h = target.height();
+      const int y0 = int(std::int64_t(h) * std::int64_t(band) / bands);
+      const int y1 = int(std::int64_t(h) * std::int64_t(band + 1) / bands);
+      banded.scissor = {true, 0, y0, target.width(), y1 - y0};
+      clear_buffers(target, banded, request);
+    });
+    return;
+  }
+  Impl::ClearOp c;
+  c.x1 = target.width();
+  c.y1 = target.height();
+  if (state.scissor.enabled) {
+    const ScissorState& s = state.scissor;
+    c.x0 = std::max<std::int64_t>(c.x0, s.x);
+    c.y0 = std::max<std::int64_t>(c.y0, s.y);
+    c.x1 = std::min<std::int64_t>(c.x1, std::int64_t(s.x) + std::max(0, s.width));
+    c.y1 = std::min<std::int64_t>(c.y1, std::int64_t(s.y) + std::max(0, s.height));
+  }
+  c.color_mask = detail::color_write_mask(state.color_mask);
+  c.color = request.color && c.color_mask != 0;
+  c.depth = request.depth && state.depth_mask;
+  if (c.x0 >= c.x1 || c.y0 >= c.y1 || (!c.color && !c.depth)) return;
+  const RgbaF& v = request.color_value;
+  c.color_word = std::bit_cast<std::uint32_t>(
+      Rgba8{detail::unorm8(v.r), detail::unorm8(v.g), detail::unorm8(v.b), detail::unorm8(v.a)});
+  const double d =
+      std::clamp(std::isnan(request.depth_value) ? 1.0 : request.depth_value, 0.0, 1.0);
+  c.depth_value = std::uint32_t(std::lround(d * Framebuffer::kDepthMax));
+  m.queue_for(target);
+  Impl::PendingOp op;
+  op.is_clear = true;
+  op.clear = c;
+  m.pending.push_back(std::move(op));
+  // Every tile the clear meets is visited by the flush.
+  const TileGrid& g = m.pending_grid;
+  for (std::int64_t ty = c.y0 / detail::kTileSize; ty <= (c.y1 - 1) / detail::kTileSize; ++ty) {
+    for (std::int64_t tx = c.x0 / detail::kTileSize; tx <= (c.x1 - 1) / detail::kTileSize; ++tx) {
+      const std::uint32_t t = std::uint32_t(ty * g.columns + tx);
+      if (!m.tile_seen[t]) {
+        m.tile_seen[t] = 1;
+        m.tile_list.push_back(t);
+      }
+    }
+  }
+}
+
 Status Renderer::draw(Framebuffer& target, const RenderState& state, const VertexArrays& arrays,
                       const DrawCall& call) {
   Impl& m = *impl_;
@@ -1040,12 +1260,9 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
 
   // Primitive stage and rasterization, batch by batch: chunks of primitives are set up in
   // parallel, then tiles are rasterized in parallel, each taking the chunks in order.
-  const std::size_t tiles = std::size_t(m.grid.count());
   const std::size_t total_chunks = (primitives + kChunkPrimitives - 1) / kChunkPrimitives;
-  m.chunks.resize(std::min(total_chunks, kBatchChunks));
-  for (Chunk& c : m.chunks)
-    c.bins.resize(tiles);
-  std::vector<DrawStats> chunk_stats(m.chunks.size());
+  std::vector<DrawStats> chunk_stats(std::min(total_chunks, kBatchChunks));
+  m.queue_for(target);
   // The line stipple counter runs on along strips and loops: each segment starts where the
   // one before it ended, one count per pixel along its major axis (as Mesa counts).
   std::vector<std::uint32_t> stipple_starts;
@@ -1076,12 +1293,15 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
     const std::size_t step = arrays.edge_flag_stride == 0 ? 1 : arrays.edge_flag_stride;
     return edge_flags[std::size_t(v) * step] != 0 ? 1 : 0;
   };
-  std::vector<std::uint32_t> tile_list;
-  std::vector<std::uint8_t> tile_seen(tiles);
   for (std::size_t first_chunk = 0; first_chunk < total_chunks; first_chunk += kBatchChunks) {
     const std::size_t batch = std::min(kBatchChunks, total_chunks - first_chunk);
+    if (m.pending_chunks + batch > kMaxPendingChunks) m.flush();
+    const std::size_t base = m.pending_chunks;
+    if (m.chunks.size() < base + batch) m.chunks.resize(base + batch);
+    for (std::size_t c = base; c < base + batch; ++c)
+      m.chunks[c].bins.resize(std::size_t(m.grid.count()));
     m.pool.run(batch, [&](std::size_t c, int worker) {
-      Chunk& chunk = m.chunks[c];
+      Chunk& chunk = m.chunks[base + c];
       Impl::Scratch& sc = m.scratch[std::size_t(worker)];
       DrawStats st;  // local: one write to the shared array at the end, no false sharing
       const std::size_t p0 = (first_chunk + c) * kChunkPrimitives;
@@ -1164,39 +1384,21 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
       total.culled += st.culled;
       total.triangles_rasterized += st.triangles_rasterized;
     });
-    tile_list.clear();
-    for (std::size_t c = 0; c < batch; ++c) {
-      for (std::uint32_t t : m.chunks[c].touched) {
-        if (!tile_seen[t]) {
-          tile_seen[t] = 1;
-          tile_list.push_back(t);
-        }
-      }
+    // Queue the batch's chunks as one operation with the draw's fragment state.
+    Impl::PendingOp op;
+    op.fragment = m.fragment;
+    if (m.fragment.shade == ShadeModel::phong) op.light = state.light;
+    if (m.fragment.polygon_stipple != nullptr) {
+      std::copy_n(m.fragment.polygon_stipple, 32, op.stipple.begin());
     }
-    m.counts.assign(tile_list.size(), 0);
-    m.pool.run(tile_list.size(), [&](std::size_t k, int) {
-      const int tile = int(tile_list[k]);
-      std::uint64_t written = 0;
-      for (std::size_t c = 0; c < batch; ++c) {
-        written += detail::raster_tile(m.fragment, m.grid, m.chunks[c], tile);
-      }
-      m.counts[k] = written;
-    });
-    for (std::uint64_t w : m.counts)
-      m.stats.fragments += w;
-    for (std::uint32_t t : tile_list)
-      tile_seen[t] = 0;
-    for (std::size_t c = 0; c < batch; ++c) {
-      Chunk& chunk = m.chunks[c];
-      for (std::uint32_t t : chunk.touched)
-        chunk.bins[t].clear();
-      chunk.touched.clear();
-      chunk.triangles.clear();
-      chunk.lines.clear();
-      chunk.points.clear();
-      chunk.pool.clear();
-    }
+    op.chunk_begin = base;
+    op.chunk_end = base + batch;
+    m.pending.push_back(std::move(op));
+    m.pending_chunks = base + batch;
+    for (std::size_t c = base; c < base + batch; ++c)
+      m.mark_tiles(m.chunks[c].touched);
   }
+  if (!m.deferred) m.flush();
   for (const DrawStats& st : chunk_stats) {
     m.stats.primitives += st.primitives;
     m.stats.clipped += st.clipped;

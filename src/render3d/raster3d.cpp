@@ -13,12 +13,6 @@ namespace {
 
 constexpr std::int64_t kSmallBox = 64;
 
-PixelRect tile_rect(const TileGrid& grid, int tile) {
-  const std::int64_t tx = tile % grid.columns, ty = tile / grid.columns;
-  return {tx * kTileSize, ty * kTileSize, tx * kTileSize + kTileSize - 1,
-          ty * kTileSize + kTileSize - 1};
-}
-
 void bin(const TileGrid& grid, PixelRect box, std::uint32_t entry, Chunk& chunk) {
   // Boxes are inside the framebuffer (non-negative), so shifts divide by the tile size.
   static_assert(kTileSize == 64);

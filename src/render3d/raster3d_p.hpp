@@ -122,6 +122,13 @@ struct TileGrid {
   int count() const { return columns * rows; }
 };
 
+// The pixels of tile `tile` (row-major), which may reach past the framebuffer's edge.
+inline PixelRect tile_rect(const TileGrid& grid, int tile) {
+  const std::int64_t tx = tile % grid.columns, ty = tile / grid.columns;
+  return {tx * kTileSize, ty * kTileSize, tx * kTileSize + kTileSize - 1,
+          ty * kTileSize + kTileSize - 1};
+}
+
 // Setup: fills a record (colours resolved for the primitive's facing by the caller) and
 // bins it into the tiles its box touches. `varyings` values per vertex: smooth shading
 // interpolates `count` of them. flat: colour already resolved in `flat`.

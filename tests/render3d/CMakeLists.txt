@@ -11,3 +11,4 @@ rastrum_test(render3d_mesa_tests SOURCES mesa_compare_test.cpp LIBS rastrum_mesa
 rastrum_test(render3d_fragment_tests SOURCES fragment_tests.cpp LIBS rastrum_mesa_reference)
 rastrum_test(render3d_span_tests SOURCES span_kernel_test.cpp LIBS rastrum::render3d)
 rastrum_test(render3d_smooth_coverage_tests SOURCES smooth_coverage_test.cpp LIBS rastrum::render3d)
+rastrum_test(render3d_deferred_tests SOURCES deferred_test.cpp LIBS rastrum::render3d)

@@ -10,7 +10,9 @@
 // until GetError reads it) and changes nothing. Enum values are GL's own; take them from
 // rastrum's GL/gl.h or from the system's, which agree.
 //
-// Drawing is synchronous: when a call returns, its pixels are in the framebuffer.
+// Drawing is deferred, as on a GPU: draws and clears are queued once set up, and the
+// queue is rasterized tile by tile at Finish, Flush or when framebuffer() is called, so
+// the framebuffer always shows every command issued before it was asked for.
 #pragma once
 
 #include <cstdint>

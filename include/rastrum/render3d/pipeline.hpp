@@ -312,12 +312,27 @@ class Renderer {
   int threads() const;
 
   // Runs the whole pipeline for one draw call and returns once its fragments are in the
-  // framebuffer. Errors (nothing drawn): an index or a vertex range outside the arrays, a
-  // missing position array, an empty viewport, invalid lighting state, a non-finite
-  // matrix.
+  // framebuffer (deferred: once they are set up and queued). Errors (nothing drawn): an
+  // index or a vertex range outside the arrays, a missing position array, an empty
+  // viewport, invalid lighting state, a non-finite matrix.
   Status draw(Framebuffer& target, const RenderState& state, const VertexArrays& arrays,
               const DrawCall& call);
+  // clear_buffers, in order with the draws (queued when deferred).
+  void clear(Framebuffer& target, const RenderState& state, const ClearRequest& request);
 
+  // Deferred rendering (off by default): draws and clears are set up at once, with copies
+  // of all they need from their state and arrays, and queued; flush() then rasterizes the
+  // queue tile by tile, each tile taking every queued operation in order while its colour
+  // and depth stay in cache, in one parallel pass instead of one per draw. The pixels
+  // are the same as without deferral. The target must stay alive and untouched until the
+  // flush; a draw or clear for another target, or a queue grown past its bound, flushes
+  // first. Turning deferral off flushes.
+  void set_deferred(bool on);
+  bool deferred() const;
+  void flush();
+
+  // The last draw's counts; `fragments` counts what the rasterization that the call ran
+  // wrote (when deferred, a flush counts the queued draws' fragments).
   const DrawStats& last_stats() const;
 
  private:
