@@ -186,9 +186,10 @@ namespace {
 
 constexpr std::size_t kVertexBlock = 1024;
 constexpr std::size_t kChunkPrimitives = 1024;
-constexpr std::size_t kBatchChunks = 16;
-// Queued chunks before a flush is forced: bounds the records held (about 64 Ki primitives).
-constexpr std::size_t kMaxPendingChunks = 64;
+constexpr std::size_t kBatchChunks = 4;
+// The queue holds at most this many primitives (two batches): more records than stay in
+// cache between setup and rasterization slow a large draw down (measured on W1).
+constexpr std::size_t kMaxPendingPrimitives = 2 * kBatchChunks * kChunkPrimitives;
 
 using V4f = float __attribute__((vector_size(16)));
 
@@ -307,7 +308,7 @@ struct Renderer::Impl {
   };
   bool deferred = false;
   std::vector<PendingOp> pending;
-  std::size_t pending_chunks = 0;
+  std::size_t pending_chunks = 0, pending_primitives = 0;
   Framebuffer* pending_target = nullptr;
   TileGrid pending_grid;
   std::vector<std::uint32_t> tile_list;
@@ -1105,6 +1106,7 @@ void Renderer::Impl::flush() {
   }
   pending.clear();
   pending_chunks = 0;
+  pending_primitives = 0;
 }
 
 void Renderer::set_deferred(bool on) {
@@ -1295,7 +1297,11 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
   };
   for (std::size_t first_chunk = 0; first_chunk < total_chunks; first_chunk += kBatchChunks) {
     const std::size_t batch = std::min(kBatchChunks, total_chunks - first_chunk);
-    if (m.pending_chunks + batch > kMaxPendingChunks) m.flush();
+    const std::size_t batch_primitives =
+        std::min(primitives, (first_chunk + batch) * kChunkPrimitives) -
+        first_chunk * kChunkPrimitives;
+    if (m.pending_primitives + batch_primitives > kMaxPendingPrimitives) m.flush();
+    m.pending_primitives += batch_primitives;
     const std::size_t base = m.pending_chunks;
     if (m.chunks.size() < base + batch) m.chunks.resize(base + batch);
     for (std::size_t c = base; c < base + batch; ++c)
