@@ -44,54 +44,93 @@ void Framebuffer::clear_depth(double d) {
   std::fill(depth_.begin(), depth_.end(), std::uint32_t(std::lround(d * kDepthMax)));
 }
 
-void clear_buffers(Framebuffer& target, const RenderState& state, const ClearRequest& request) {
-  const int width = target.width(), height = target.height();
-  std::int64_t x0 = 0, y0 = 0, x1 = width, y1 = height;  // [x0, x1) x [y0, y1)
+namespace {
+
+// What one glClear writes: the box [x0, x1) x [y0, y1) (the scissor box within the buffer),
+// and for each buffer whether it is written and with what.
+struct ClearOp {
+  std::int64_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool color = false, depth = false;
+  std::uint32_t color_word = 0, color_mask = 0, depth_value = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1 || (!color && !depth); }
+};
+
+ClearOp make_clear_op(const Framebuffer& target, const RenderState& state,
+                      const ClearRequest& request) {
+  ClearOp c;
+  c.x1 = target.width();
+  c.y1 = target.height();
   if (state.scissor.enabled) {
     const ScissorState& s = state.scissor;
-    x0 = std::max<std::int64_t>(x0, s.x);
-    y0 = std::max<std::int64_t>(y0, s.y);
-    x1 = std::min<std::int64_t>(x1, std::int64_t(s.x) + std::max(0, s.width));
-    y1 = std::min<std::int64_t>(y1, std::int64_t(s.y) + std::max(0, s.height));
-    if (x0 >= x1 || y0 >= y1) return;
+    c.x0 = std::max<std::int64_t>(c.x0, s.x);
+    c.y0 = std::max<std::int64_t>(c.y0, s.y);
+    c.x1 = std::min<std::int64_t>(c.x1, std::int64_t(s.x) + std::max(0, s.width));
+    c.y1 = std::min<std::int64_t>(c.y1, std::int64_t(s.y) + std::max(0, s.height));
   }
-  const bool whole = x0 == 0 && y0 == 0 && x1 == width && y1 == height;
-  const std::uint32_t mask = detail::color_write_mask(state.color_mask);
-  if (request.color && mask != 0) {
-    const RgbaF& c = request.color_value;
-    const Rgba8 value{detail::unorm8(c.r), detail::unorm8(c.g), detail::unorm8(c.b),
-                      detail::unorm8(c.a)};
-    const std::uint32_t word = std::bit_cast<std::uint32_t>(value);
+  c.color_mask = detail::color_write_mask(state.color_mask);
+  c.color = request.color && c.color_mask != 0;
+  c.depth = request.depth && state.depth_mask;
+  const RgbaF& v = request.color_value;
+  c.color_word = std::bit_cast<std::uint32_t>(
+      Rgba8{detail::unorm8(v.r), detail::unorm8(v.g), detail::unorm8(v.b), detail::unorm8(v.a)});
+  const double d =
+      std::clamp(std::isnan(request.depth_value) ? 1.0 : request.depth_value, 0.0, 1.0);
+  c.depth_value = std::uint32_t(std::lround(d * Framebuffer::kDepthMax));
+  return c;
+}
+
+// Clears the part of `c` inside `box` (inclusive pixel bounds). Unless `keep_in_cache`,
+// rows of whole aligned 16-byte groups take non-temporal stores.
+void apply_clear(Framebuffer& target, const ClearOp& c, PixelRect box, bool keep_in_cache) {
+  const std::int64_t x0 = std::max(c.x0, box.xmin), x1 = std::min(c.x1, box.xmax + 1);
+  const std::int64_t y0 = std::max(c.y0, box.ymin), y1 = std::min(c.y1, box.ymax + 1);
+  if (x0 >= x1 || y0 >= y1) return;
+  const std::size_t width = std::size_t(target.width());
+  auto* words = reinterpret_cast<std::uint32_t*>(target.color().pixels().data());
+  const auto fill = [&](std::uint32_t* row, std::uint32_t value) {
+#if defined(__SSE2__)
+    if (!keep_in_cache && (reinterpret_cast<std::uintptr_t>(row + x0) & 15) == 0 &&
+        (x1 - x0) % 4 == 0) {
+      const __m128i v = _mm_set1_epi32(std::int32_t(value));
+      for (std::int64_t i = x0; i < x1; i += 4)
+        _mm_stream_si128(reinterpret_cast<__m128i*>(row + i), v);
+      return;
+    }
+#endif
+    std::fill(row + x0, row + x1, value);
+  };
+  for (std::int64_t j = y0; j < y1; ++j) {
+    if (c.color) {
+      std::uint32_t* row = words + std::size_t(j) * width;
+      if (c.color_mask == 0xFFFFFFFFu) {
+        fill(row, c.color_word);
+      } else {
+        for (std::int64_t i = x0; i < x1; ++i)
+          row[i] = (row[i] & ~c.color_mask) | (c.color_word & c.color_mask);
+      }
+    }
+    if (c.depth) fill(target.depth().data() + std::size_t(j) * width, c.depth_value);
+  }
+#if defined(__SSE2__)
+  if (!keep_in_cache) _mm_sfence();  // streamed stores are ordered before the clear ends
+#endif
+}
+
+}  // namespace
+
+void clear_buffers(Framebuffer& target, const RenderState& state, const ClearRequest& request) {
+  const ClearOp c = make_clear_op(target, state, request);
+  if (c.empty()) return;
+  const std::size_t pixels = std::size_t(target.width()) * std::size_t(target.height());
+  if (c.x0 == 0 && c.y0 == 0 && c.x1 == target.width() && c.y1 == target.height() &&
+      (!c.color || c.color_mask == 0xFFFFFFFFu)) {
+    // One contiguous fill of each whole buffer: memory bound.
     auto* words = reinterpret_cast<std::uint32_t*>(target.color().pixels().data());
-    if (whole && mask == 0xFFFFFFFFu) {
-      // One contiguous fill of the whole buffer: memory bound.
-      std::fill_n(words, std::size_t(width) * std::size_t(height), word);
-    } else {
-      for (std::int64_t j = y0; j < y1; ++j) {
-        std::uint32_t* row = words + std::size_t(j) * std::size_t(width);
-        if (mask == 0xFFFFFFFFu) {
-          std::fill(row + x0, row + x1, word);
-        } else {
-          for (std::int64_t i = x0; i < x1; ++i)
-            row[i] = (row[i] & ~mask) | (word & mask);
-        }
-      }
-    }
+    if (c.color) std::fill_n(words, pixels, c.color_word);
+    if (c.depth) std::fill_n(target.depth().data(), pixels, c.depth_value);
+    return;
   }
-  if (request.depth && state.depth_mask) {
-    const double d =
-        std::clamp(std::isnan(request.depth_value) ? 1.0 : request.depth_value, 0.0, 1.0);
-    const std::uint32_t value = std::uint32_t(std::lround(d * Framebuffer::kDepthMax));
-    std::span<std::uint32_t> depth = target.depth();
-    if (whole) {
-      std::fill(depth.begin(), depth.end(), value);
-    } else {
-      for (std::int64_t j = y0; j < y1; ++j) {
-        std::uint32_t* row = depth.data() + std::size_t(j) * std::size_t(width);
-        std::fill(row + x0, row + x1, value);
-      }
-    }
-  }
+  apply_clear(target, c, target.color().bounds(), true);
 }
 
 namespace {
@@ -293,11 +332,6 @@ struct Renderer::Impl {
 
   // The queue of set-up draws and clears waiting for `flush` (GL's order), all for one
   // target, and the tiles they touch.
-  struct ClearOp {
-    std::int64_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
-    bool color = false, depth = false;
-    std::uint32_t color_word = 0, color_mask = 0, depth_value = 0;
-  };
   struct PendingOp {
     bool is_clear = false;
     FragmentState fragment;
@@ -315,7 +349,6 @@ struct Renderer::Impl {
   std::vector<std::uint8_t> tile_seen, tile_drawn;  // per tile: listed; a draw touches it
 
   void queue_for(Framebuffer& target);
-  static void clear_tile(Framebuffer& target, const ClearOp& c, PixelRect tile, bool keep_in_cache);
   void mark_tiles(const std::vector<std::uint32_t>& touched);
   void flush();
 
@@ -1020,43 +1053,6 @@ void Renderer::Impl::mark_tiles(const std::vector<std::uint32_t>& touched) {
   }
 }
 
-void Renderer::Impl::clear_tile(Framebuffer& target, const ClearOp& c, PixelRect tile,
-                                bool keep_in_cache) {
-  const std::int64_t x0 = std::max(c.x0, tile.xmin), x1 = std::min(c.x1, tile.xmax + 1);
-  const std::int64_t y0 = std::max(c.y0, tile.ymin), y1 = std::min(c.y1, tile.ymax + 1);
-  if (x0 >= x1 || y0 >= y1) return;
-  const std::size_t width = std::size_t(target.width());
-  auto* words = reinterpret_cast<std::uint32_t*>(target.color().pixels().data());
-  const auto fill = [&](std::uint32_t* row, std::uint32_t value) {
-#if defined(__SSE2__)
-    // Rows of whole, aligned 16-byte groups take non-temporal stores.
-    if (!keep_in_cache && (reinterpret_cast<std::uintptr_t>(row + x0) & 15) == 0 &&
-        (x1 - x0) % 4 == 0) {
-      const __m128i v = _mm_set1_epi32(std::int32_t(value));
-      for (std::int64_t i = x0; i < x1; i += 4)
-        _mm_stream_si128(reinterpret_cast<__m128i*>(row + i), v);
-      return;
-    }
-#endif
-    std::fill(row + x0, row + x1, value);
-  };
-  for (std::int64_t j = y0; j < y1; ++j) {
-    if (c.color) {
-      std::uint32_t* row = words + std::size_t(j) * width;
-      if (c.color_mask == 0xFFFFFFFFu) {
-        fill(row, c.color_word);
-      } else {
-        for (std::int64_t i = x0; i < x1; ++i)
-          row[i] = (row[i] & ~c.color_mask) | (c.color_word & c.color_mask);
-      }
-    }
-    if (c.depth) fill(target.depth().data() + std::size_t(j) * width, c.depth_value);
-  }
-#if defined(__SSE2__)
-  if (!keep_in_cache) _mm_sfence();  // streamed stores are ordered before the tile is done
-#endif
-}
-
 void Renderer::Impl::flush() {
   if (pending.empty()) return;
   // The fragment states point at the copies the operations hold.
@@ -1079,7 +1075,7 @@ void Renderer::Impl::flush() {
     const bool keep_in_cache = tile_drawn[std::size_t(tile)] != 0;
     for (const PendingOp& op : pending) {
       if (op.is_clear) {
-        clear_tile(target, op.clear, r, keep_in_cache);
+        apply_clear(target, op.clear, r, keep_in_cache);
         continue;
       }
       for (std::size_t c = op.chunk_begin; c < op.chunk_end; ++c)
@@ -1135,37 +1131,19 @@ void Renderer::clear(Framebuffer& target, const RenderState& state, const ClearR
     }
     // The whole buffer, in one band of rows per thread (measured faster than one thread
     // streaming it all).
+    const ClearOp c = make_clear_op(target, state, request);
+    if (c.empty()) return;
     const int bands = m.pool.threads();
     m.pool.run(std::size_t(bands), [&](std::size_t band, int) {
-      RenderState banded = state;
-      const int h = target.height();
-      const int y0 = int(std::int64_t(h) * std::int64_t(band) / bands);
-      const int y1 = int(std::int64_t(h) * std::int64_t(band + 1) / bands);
-      banded.scissor = {true, 0, y0, target.width(), y1 - y0};
-      clear_buffers(target, banded, request);
+      const std::int64_t h = target.height();
+      const PixelRect rows{0, h * std::int64_t(band) / bands, target.width() - 1,
+                           h * std::int64_t(band + 1) / bands - 1};
+      apply_clear(target, c, rows, true);
     });
     return;
   }
-  Impl::ClearOp c;
-  c.x1 = target.width();
-  c.y1 = target.height();
-  if (state.scissor.enabled) {
-    const ScissorState& s = state.scissor;
-    c.x0 = std::max<std::int64_t>(c.x0, s.x);
-    c.y0 = std::max<std::int64_t>(c.y0, s.y);
-    c.x1 = std::min<std::int64_t>(c.x1, std::int64_t(s.x) + std::max(0, s.width));
-    c.y1 = std::min<std::int64_t>(c.y1, std::int64_t(s.y) + std::max(0, s.height));
-  }
-  c.color_mask = detail::color_write_mask(state.color_mask);
-  c.color = request.color && c.color_mask != 0;
-  c.depth = request.depth && state.depth_mask;
-  if (c.x0 >= c.x1 || c.y0 >= c.y1 || (!c.color && !c.depth)) return;
-  const RgbaF& v = request.color_value;
-  c.color_word = std::bit_cast<std::uint32_t>(
-      Rgba8{detail::unorm8(v.r), detail::unorm8(v.g), detail::unorm8(v.b), detail::unorm8(v.a)});
-  const double d =
-      std::clamp(std::isnan(request.depth_value) ? 1.0 : request.depth_value, 0.0, 1.0);
-  c.depth_value = std::uint32_t(std::lround(d * Framebuffer::kDepthMax));
+  const ClearOp c = make_clear_op(target, state, request);
+  if (c.empty()) return;
   m.queue_for(target);
   Impl::PendingOp op;
   op.is_clear = true;
