@@ -6,6 +6,7 @@ rastrum_module(render3d
     clip.cpp
     raster3d.cpp
     raster3d_spans.cpp
+    fill_words.cpp
     coverage.cpp
     worker_pool.cpp
     lighting.cpp
@@ -15,3 +16,6 @@ rastrum_module(render3d
     obj.cpp
   DEPS rastrum_core Threads::Threads
   PRIVATE_DEPS tinyobjloader::tinyobjloader)
+# The span kernels must compute the per-pixel loop's products and sums exactly: no fused
+# multiply-adds where the loop rounds twice.
+set_source_files_properties(raster3d_spans.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -97,7 +97,7 @@ void apply_clear(Framebuffer& target, const ClearOp& c, PixelRect box, bool keep
       return;
     }
 #endif
-    std::fill(row + x0, row + x1, value);
+    detail::fill_words(row + x0, std::size_t(x1 - x0), value);
   };
   for (std::int64_t j = y0; j < y1; ++j) {
     if (c.color) {
@@ -126,8 +126,8 @@ void clear_buffers(Framebuffer& target, const RenderState& state, const ClearReq
       (!c.color || c.color_mask == 0xFFFFFFFFu)) {
     // One contiguous fill of each whole buffer: memory bound.
     auto* words = reinterpret_cast<std::uint32_t*>(target.color().pixels().data());
-    if (c.color) std::fill_n(words, pixels, c.color_word);
-    if (c.depth) std::fill_n(target.depth().data(), pixels, c.depth_value);
+    if (c.color) detail::fill_words(words, pixels, c.color_word);
+    if (c.depth) detail::fill_words(target.depth().data(), pixels, c.depth_value);
     return;
   }
   apply_clear(target, c, target.color().bounds(), true);
@@ -1066,7 +1066,11 @@ void Renderer::Impl::flush() {
   counts.assign(tile_list.size(), 0);
   // Each tile takes every operation in order, so its colour and depth stay in cache from
   // the clear through the last draw; which worker runs a tile does not change its bytes.
-  pool.run(tile_list.size(), [&](std::size_t k, int) {
+  const int threads = pool.threads();
+  const auto owner = [&](std::size_t k) {
+    return detail::tile_owner(g, int(tile_list[k]), threads);
+  };
+  pool.run_owned(tile_list.size(), owner, [&](std::size_t k, int) {
     const int tile = int(tile_list[k]);
     const PixelRect r = detail::tile_rect(g, tile);
     std::uint64_t written = 0;
@@ -1129,17 +1133,17 @@ void Renderer::clear(Framebuffer& target, const RenderState& state, const ClearR
       clear_buffers(target, state, request);
       return;
     }
-    // The whole buffer, in one band of rows per thread (measured faster than one thread
-    // streaming it all).
+    // The whole buffer, each tile by the thread that owns it, so that the draws to come
+    // find it in that thread's cache.
     const ClearOp c = make_clear_op(target, state, request);
     if (c.empty()) return;
-    const int bands = m.pool.threads();
-    m.pool.run(std::size_t(bands), [&](std::size_t band, int) {
-      const std::int64_t h = target.height();
-      const PixelRect rows{0, h * std::int64_t(band) / bands, target.width() - 1,
-                           h * std::int64_t(band + 1) / bands - 1};
-      apply_clear(target, c, rows, true);
-    });
+    const TileGrid g{(target.width() + detail::kTileSize - 1) / detail::kTileSize,
+                     (target.height() + detail::kTileSize - 1) / detail::kTileSize};
+    const int threads = m.pool.threads();
+    m.pool.run_owned(
+        std::size_t(g.count()),
+        [&](std::size_t t) { return detail::tile_owner(g, int(t), threads); },
+        [&](std::size_t t, int) { apply_clear(target, c, detail::tile_rect(g, int(t)), true); });
     return;
   }
   const ClearOp c = make_clear_op(target, state, request);

@@ -129,6 +129,15 @@ inline PixelRect tile_rect(const TileGrid& grid, int tile) {
           ty * kTileSize + kTileSize - 1};
 }
 
+// words[0, count) = value, with the widest stores the processor has.
+void fill_words(std::uint32_t* words, std::size_t count, std::uint32_t value);
+
+// Which of `threads` threads owns a tile: diagonal stripes (a checkerboard for two), so
+// that every thread's tiles spread over the whole picture and share its load.
+inline int tile_owner(const TileGrid& grid, int tile, int threads) {
+  return (tile / grid.columns) % threads;
+}
+
 // Setup: fills a record (colours resolved for the primitive's facing by the caller) and
 // bins it into the tiles its box touches. `varyings` values per vertex: smooth shading
 // interpolates `count` of them. flat: colour already resolved in `flat`.

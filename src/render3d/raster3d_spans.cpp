@@ -160,11 +160,94 @@ template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
   return written;
 }
 
+// Sixteen pixels at a time with AVX-512: the same expressions as span_avx2, with the
+// span's end and the depth test as mask registers, whose masked stores cost no more than
+// plain ones (AVX2's masked stores are slow on some processors).
+// GCC 12 warns inside its own AVX-512 headers (their undefined-vector placeholders).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
+[[gnu::target("avx512f,avx512vl,avx512dq")]] std::uint64_t span_avx512(const DepthSpan& a) {
+  const TriangleRecord& t = *a.t;
+  const float* p = a.planes;
+  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const __m512 half = _mm512_set1_ps(0.5f), ox = _mm512_set1_ps(t.ox);
+  const __m512 z0 = _mm512_set1_ps(t.z0), dzdx = _mm512_set1_ps(t.dzdx);
+  const __m512 zy = _mm512_set1_ps(t.dzdy * a.fy);
+  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+  const __m512d depth_max = _mm512_set1_pd(double(Framebuffer::kDepthMax));
+  const __m512d half_d = _mm512_set1_pd(0.5);
+  const __m512 c255 = _mm512_set1_ps(255.0f);
+  const int first = kPerspective ? 1 : 0;
+  __m512 cx[5], cy[5], c0[5];
+  if constexpr (kSmooth) {
+    for (int k = 0; k < 4 + first; ++k) {
+      c0[k] = _mm512_set1_ps(p[3 * k]);
+      cx[k] = _mm512_set1_ps(p[3 * k + 1]);
+      cy[k] = _mm512_set1_ps(p[3 * k + 2] * a.fy);
+    }
+  }
+  const __m512i flat = _mm512_set1_epi32(std::bit_cast<std::int32_t>(t.flat));
+  std::uint32_t* zrow = a.zrow;
+  auto* crow = reinterpret_cast<std::uint32_t*>(a.row);
+  std::uint64_t written = 0;
+  for (std::int64_t i = a.i0; i <= a.i1; i += 16) {
+    const std::int64_t left = a.i1 - i + 1;
+    const __mmask16 in_span = left >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << left) - 1);
+    const __m512 fx = _mm512_sub_ps(
+        _mm512_add_ps(
+            _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(std::int32_t(i)), lane)), half),
+        ox);
+    __m512 z = _mm512_add_ps(_mm512_add_ps(z0, _mm512_mul_ps(dzdx, fx)), zy);
+    z = _mm512_min_ps(_mm512_max_ps(z, zero), one);
+    const __m256i lo = _mm512_cvttpd_epi32(_mm512_add_pd(
+        _mm512_mul_pd(_mm512_cvtps_pd(_mm512_castps512_ps256(z)), depth_max), half_d));
+    const __m256i hi = _mm512_cvttpd_epi32(_mm512_add_pd(
+        _mm512_mul_pd(_mm512_cvtps_pd(_mm512_extractf32x8_ps(z, 1)), depth_max), half_d));
+    const __m512i incoming = _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1);
+    const __m512i stored = _mm512_maskz_loadu_epi32(in_span, zrow + i);
+    // Depths are below 2^24: signed comparisons order them as unsigned ones.
+    const __mmask16 pass = kFunc == CompareFunc::less
+                               ? _mm512_mask_cmpgt_epi32_mask(in_span, stored, incoming)
+                               : _mm512_mask_cmple_epi32_mask(in_span, incoming, stored);
+    if (pass == 0) continue;
+    if constexpr (kWrite) _mm512_mask_storeu_epi32(zrow + i, pass, incoming);
+    __m512i color = flat;
+    if constexpr (kSmooth) {
+      __m512 scale = one;
+      if constexpr (kPerspective) {
+        scale = _mm512_div_ps(one,
+                              _mm512_add_ps(_mm512_add_ps(c0[0], _mm512_mul_ps(cx[0], fx)), cy[0]));
+      }
+      __m512i packed = _mm512_setzero_si512();
+      for (int c = 0; c < 4; ++c) {
+        const int k = first + c;
+        __m512 v = _mm512_add_ps(_mm512_add_ps(c0[k], _mm512_mul_ps(cx[k], fx)), cy[k]);
+        if constexpr (kPerspective) v = _mm512_mul_ps(v, scale);
+        v = _mm512_min_ps(_mm512_max_ps(v, zero), one);
+        const __m512i byte = _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(v, c255), half));
+        packed = _mm512_or_si512(packed, _mm512_slli_epi32(byte, unsigned(8 * c)));
+      }
+      color = packed;
+    }
+    _mm512_mask_storeu_epi32(crow + i, pass, color);
+    written += std::uint64_t(__builtin_popcount(unsigned(pass)));
+  }
+  return written;
+}
+
+#pragma GCC diagnostic pop
+
+std::atomic<SpanSimd> g_simd_limit{SpanSimd::avx512};
+
 template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
 DepthSpanKernel pick() {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2 ? span_avx2<kFunc, kWrite, kSmooth, kPerspective>
-              : span_generic<kFunc, kWrite, kSmooth, kPerspective>;
+  const SpanSimd limit = g_simd_limit.load(std::memory_order_relaxed);
+  if (limit >= SpanSimd::avx512 && depth_span_simd_supported(SpanSimd::avx512))
+    return span_avx512<kFunc, kWrite, kSmooth, kPerspective>;
+  if (limit >= SpanSimd::avx2 && depth_span_simd_supported(SpanSimd::avx2))
+    return span_avx2<kFunc, kWrite, kSmooth, kPerspective>;
+  return span_generic<kFunc, kWrite, kSmooth, kPerspective>;
 }
 
 template <CompareFunc kFunc, bool kWrite>
@@ -199,6 +282,26 @@ DepthSpanKernel depth_span_kernel(const FragmentState& s, const TriangleRecord& 
 
 void disable_depth_span_kernels(bool disabled) {
   g_disabled.store(disabled, std::memory_order_relaxed);
+}
+
+bool depth_span_simd_supported(SpanSimd simd) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx512 = __builtin_cpu_supports("avx512f") &&
+                             __builtin_cpu_supports("avx512vl") &&
+                             __builtin_cpu_supports("avx512dq");
+  switch (simd) {
+    case SpanSimd::avx512:
+      return avx512;
+    case SpanSimd::avx2:
+      return avx2;
+    case SpanSimd::generic:
+      return true;
+  }
+  return false;
+}
+
+void limit_depth_span_simd(SpanSimd simd) {
+  g_simd_limit.store(simd, std::memory_order_relaxed);
 }
 
 }  // namespace rastrum::render3d::detail

@@ -31,4 +31,10 @@ DepthSpanKernel depth_span_kernel(const FragmentState& state, const TriangleReco
 // Tests: switch the kernels off (true) to draw everything with the per-pixel loop.
 void disable_depth_span_kernels(bool disabled);
 
+// The instruction sets the kernels come in; the widest the processor has is used, up to
+// the limit that tests set to check each against the per-pixel loop.
+enum class SpanSimd { generic, avx2, avx512 };
+bool depth_span_simd_supported(SpanSimd simd);
+void limit_depth_span_simd(SpanSimd simd);
+
 }  // namespace rastrum::render3d::detail

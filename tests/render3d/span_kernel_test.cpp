@@ -88,18 +88,29 @@ long first_difference(const std::vector<std::uint8_t>& a, const std::vector<std:
   return a.size() == b.size() ? -1 : long(std::min(a.size(), b.size()));
 }
 
+// Each instruction set's kernels that this processor runs (the widest is the one used).
 TEST(DepthSpanKernels, DrawBitForBitWhatThePerPixelLoopDraws) {
-  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
-    const Scene s = random_scene(seed);
-    const auto reference = draw(s, 1, false);
-    const auto fast = draw(s, 1, true);
-    const long at = first_difference(fast, reference);
-    ASSERT_EQ(at, -1) << "seed " << seed << ": byte " << at << " is " << int(fast[std::size_t(at)])
-                      << ", the loop's " << int(reference[std::size_t(at)]);
-    if (seed % 20 == 0) {
-      ASSERT_EQ(first_difference(draw(s, 3, true), reference), -1) << "seed " << seed;
+  using r3::detail::SpanSimd;
+  int checked = 0;
+  for (const SpanSimd simd : {SpanSimd::generic, SpanSimd::avx2, SpanSimd::avx512}) {
+    if (!r3::detail::depth_span_simd_supported(simd)) continue;
+    ++checked;
+    r3::detail::limit_depth_span_simd(simd);
+    for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+      const Scene s = random_scene(seed);
+      const auto reference = draw(s, 1, false);
+      const auto fast = draw(s, 1, true);
+      const long at = first_difference(fast, reference);
+      ASSERT_EQ(at, -1) << "kernels " << int(simd) << ", seed " << seed << ": byte " << at << " is "
+                        << int(fast[std::size_t(at)]) << ", the loop's "
+                        << int(reference[std::size_t(at)]);
+      if (seed % 20 == 0) {
+        ASSERT_EQ(first_difference(draw(s, 3, true), reference), -1) << "seed " << seed;
+      }
     }
   }
+  r3::detail::limit_depth_span_simd(SpanSimd::avx512);
+  EXPECT_GE(checked, 1);
 }
 
 TEST(DepthSpanKernels, AreChosenOnlyForTheCasesTheyCover) {
