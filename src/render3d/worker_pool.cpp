@@ -129,13 +129,15 @@ void WorkerPool::finish() {
   owned_ = false;
 }
 
+bool WorkerPool::run_here(std::size_t tasks, const std::function<void(std::size_t, int)>& job) {
+  if (!workers_.empty() && tasks > 1) return false;
+  for (std::size_t t = 0; t < tasks; ++t)
+    job(t, 0);
+  return true;
+}
+
 void WorkerPool::run(std::size_t tasks, const std::function<void(std::size_t, int)>& job) {
-  if (tasks == 0) return;
-  if (workers_.empty() || tasks == 1) {
-    for (std::size_t t = 0; t < tasks; ++t)
-      job(t, 0);
-    return;
-  }
+  if (run_here(tasks, job)) return;
   {
     std::lock_guard lock(mutex_);
     owned_ = false;
@@ -148,12 +150,7 @@ void WorkerPool::run(std::size_t tasks, const std::function<void(std::size_t, in
 
 void WorkerPool::run_owned(std::size_t tasks, const std::function<int(std::size_t)>& owner,
                            const std::function<void(std::size_t, int)>& job) {
-  if (tasks == 0) return;
-  if (workers_.empty() || tasks == 1) {
-    for (std::size_t t = 0; t < tasks; ++t)
-      job(t, 0);
-    return;
-  }
+  if (run_here(tasks, job)) return;
   {
     std::lock_guard lock(mutex_);
     const int n = threads();

@@ -44,6 +44,8 @@ class WorkerPool {
   void worker_loop(int worker);
   void work(int worker);
   void work_owned(int worker);
+  // No workers or at most one task: runs them on the calling thread and returns true.
+  bool run_here(std::size_t tasks, const std::function<void(std::size_t, int)>& job);
   void start(std::size_t tasks, const std::function<void(std::size_t, int)>& job);
   void finish();
 
