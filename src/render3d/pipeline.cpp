@@ -225,9 +225,10 @@ namespace {
 
 constexpr std::size_t kVertexBlock = 1024;
 constexpr std::size_t kChunkPrimitives = 1024;
-constexpr std::size_t kBatchChunks = 4;
+constexpr std::size_t kBatchChunks = 5;
 // The queue holds at most this many primitives (two batches): more records than stay in
-// cache between setup and rasterization slow a large draw down (measured on W1).
+// cache between setup and rasterization slow a large draw down (measured on W1: batches of
+// 5,120 were faster than 4,096 and 6,144).
 constexpr std::size_t kMaxPendingPrimitives = 2 * kBatchChunks * kChunkPrimitives;
 
 using V4f = float __attribute__((vector_size(16)));
@@ -1228,18 +1229,26 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
   m.codes.resize(hi);
   if (m.scratch.size() < std::size_t(m.pool.threads()))
     m.scratch.resize(std::size_t(m.pool.threads()));
-  const std::size_t blocks = (hi - lo + kVertexBlock - 1) / kVertexBlock;
-  m.pool.run(blocks, [&](std::size_t b, int worker) {
-    const std::size_t begin = lo + b * kVertexBlock;
-    m.transform_block(begin, std::min(hi, begin + kVertexBlock), m.scratch[std::size_t(worker)]);
-  });
+  // Independent triangles from the arrays in order: each chunk of primitives transforms
+  // its own vertices just before setting them up, so they are still in the cache (measured
+  // on W1: the whole draw's transformed vertices, 15 MB, left it before setup read them).
+  const bool chunk_vertices = !indexed && call.mode == Primitive::triangles;
+  if (!chunk_vertices) {
+    const std::size_t blocks = (hi - lo + kVertexBlock - 1) / kVertexBlock;
+    m.pool.run(blocks, [&](std::size_t b, int worker) {
+      const std::size_t begin = lo + b * kVertexBlock;
+      m.transform_block(begin, std::min(hi, begin + kVertexBlock),
+                        m.scratch[std::size_t(worker)]);
+    });
+  }
   if (indexed) {
     std::uint64_t count = 0;
     for (std::size_t v = lo; v < hi; ++v)
       count += m.used[v];
     m.stats.vertices_transformed = count;
   } else {
-    m.stats.vertices_transformed = n;
+    // Triangles transformed chunk by chunk leave out a last incomplete triangle's vertices.
+    m.stats.vertices_transformed = chunk_vertices ? 3 * primitives : n;
   }
 
   // Primitive stage and rasterization, batch by batch: chunks of primitives are set up in
@@ -1294,6 +1303,7 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
       DrawStats st;  // local: one write to the shared array at the end, no false sharing
       const std::size_t p0 = (first_chunk + c) * kChunkPrimitives;
       const std::size_t p1 = std::min(primitives, p0 + kChunkPrimitives);
+      if (chunk_vertices) m.transform_block(call.first + 3 * p0, call.first + 3 * p1, sc);
       std::uint32_t ids[4];
       std::uint8_t flags[4];
       for (std::size_t p = p0; p < p1; ++p) {

@@ -65,9 +65,24 @@ struct WindowVertex {
   const float* varyings = nullptr;
 };
 
+// A PixelRect inside the framebuffer (coordinates below 2^31) in half the bytes, so that
+// more triangle records fit the cache between setup and rasterization.
+struct CompactRect {
+  std::int32_t xmin = 0, ymin = 0, xmax = -1, ymax = -1;
+  CompactRect() = default;
+  // Implicit both ways: records are filled from and read as PixelRects.
+  CompactRect(const PixelRect& r)
+      : xmin(std::int32_t(r.xmin)),
+        ymin(std::int32_t(r.ymin)),
+        xmax(std::int32_t(r.xmax)),
+        ymax(std::int32_t(r.ymax)) {}
+  operator PixelRect() const { return {xmin, ymin, xmax, ymax}; }
+  bool empty() const { return xmin > xmax || ymin > ymax; }
+};
+
 struct TriangleRecord {
   std::array<std::int32_t, 3> x, y;  // fixed point, counter-clockwise
-  PixelRect box;                     // pixels whose centres can be inside
+  CompactRect box;                   // pixels whose centres can be inside (in the bounds)
   float ox = 0, oy = 0;              // reference point (vertex 0) in pixels
   float z0 = 0, dzdx = 0, dzdy = 0;  // depth plane about the reference point
   std::uint32_t planes = 0;          // offset of the attribute planes in the pool
@@ -79,6 +94,7 @@ struct TriangleRecord {
   bool has_fog = false;
   std::uint32_t fog_planes = 0;
 };
+static_assert(sizeof(TriangleRecord) <= 80);
 
 struct LineRecord {
   std::int32_t xa = 0, ya = 0, xb = 0, yb = 0;  // fixed point

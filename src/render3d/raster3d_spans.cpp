@@ -164,8 +164,10 @@ template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
 // span's end and the depth test as mask registers, whose masked stores cost no more than
 // plain ones (AVX2's masked stores are slow on some processors).
 // GCC 12 warns inside its own AVX-512 headers (their undefined-vector placeholders).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
 [[gnu::target("avx512f,avx512vl,avx512dq")]] std::uint64_t span_avx512(const DepthSpan& a) {
   const TriangleRecord& t = *a.t;
@@ -236,7 +238,9 @@ template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
   return written;
 }
 
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 std::atomic<SpanSimd> g_simd_limit{SpanSimd::avx512};
 
