@@ -1237,8 +1237,7 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
     const std::size_t blocks = (hi - lo + kVertexBlock - 1) / kVertexBlock;
     m.pool.run(blocks, [&](std::size_t b, int worker) {
       const std::size_t begin = lo + b * kVertexBlock;
-      m.transform_block(begin, std::min(hi, begin + kVertexBlock),
-                        m.scratch[std::size_t(worker)]);
+      m.transform_block(begin, std::min(hi, begin + kVertexBlock), m.scratch[std::size_t(worker)]);
     });
   }
   if (indexed) {
