@@ -371,7 +371,7 @@ struct Renderer::Impl {
   void transform_block(std::size_t begin, std::size_t end, Scratch& sc);
   template <int kPositionSize, int kColorKind>
   void transform_unlit(std::size_t begin, std::size_t end);
-  WindowVertex to_window(const float* v) const;
+  [[gnu::always_inline]] inline WindowVertex to_window(const float* v) const;
   Rgba8 flat_color(const float* v, bool back) const;
   void triangle_or_polygon(const std::uint32_t* ids, int n, std::uint32_t provoking, Chunk& chunk,
                            Scratch& sc, DrawStats& st, const std::uint8_t* edge_flags = nullptr);
@@ -557,7 +557,7 @@ void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
   grid.rows = (target.height() + detail::kTileSize - 1) / detail::kTileSize;
 }
 
-WindowVertex Renderer::Impl::to_window(const float* v) const {
+inline WindowVertex Renderer::Impl::to_window(const float* v) const {
   WindowVertex w;
   w.inv_w = 1.0f / v[3];
   const float xw = v[0] * w.inv_w * view_scale[0] + view_offset[0];
@@ -596,9 +596,14 @@ void Renderer::Impl::transform_unlit(std::size_t begin, std::size_t end) {
         color[i] = std::clamp(c[i], 0.0f, 1.0f);
     } else if (kind == 2) {
       const std::uint8_t* c = element(a.colors8.data, a.colors8.size, a.colors8.stride, v);
-      color[3] = 1;
-      for (int i = 0; i < a.colors8.size; ++i)
-        color[i] = float(c[i]) * (1.0f / 255.0f);
+      if (a.colors8.size == 4) {  // RGBA bytes, the usual case: a loop the compiler unrolls
+        for (int i = 0; i < 4; ++i)
+          color[i] = float(c[i]) * (1.0f / 255.0f);
+      } else {
+        color[3] = 1;
+        for (int i = 0; i < a.colors8.size; ++i)
+          color[i] = float(c[i]) * (1.0f / 255.0f);
+      }
     } else {
       color[0] = std::clamp(cc.r, 0.0f, 1.0f);
       color[1] = std::clamp(cc.g, 0.0f, 1.0f);
