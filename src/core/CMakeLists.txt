@@ -1,2 +1,2 @@
-rastrum_module(core SOURCES image.cpp gray_image.cpp predicates.cpp
+rastrum_module(core SOURCES aligned_allocator.cpp image.cpp gray_image.cpp predicates.cpp
   PRIVATE_DEPS gmp)

@@ -32,6 +32,19 @@ void fill_generic(std::uint32_t* words, std::size_t count, std::uint32_t value) 
     _mm512_store_si512(words + k, v);
   if (k < count) _mm512_mask_storeu_epi32(words + k, __mmask16((1u << (count - k)) - 1), v);
 }
+
+// The same with 32-byte stores, for processors without AVX-512.
+[[gnu::target("avx2")]] void fill_avx2(std::uint32_t* words, std::size_t count,
+                                       std::uint32_t value) {
+  const __m256i v = _mm256_set1_epi32(std::int32_t(value));
+  std::size_t k = 0;
+  while (k < count && (reinterpret_cast<std::uintptr_t>(words + k) & 31) != 0)
+    words[k++] = value;
+  for (; k + 8 <= count; k += 8)
+    _mm256_store_si256(reinterpret_cast<__m256i*>(words + k), v);
+  for (; k < count; ++k)
+    words[k] = value;
+}
 #endif
 
 using Fill = void (*)(std::uint32_t*, std::size_t, std::uint32_t);
@@ -39,6 +52,7 @@ using Fill = void (*)(std::uint32_t*, std::size_t, std::uint32_t);
 Fill pick_fill() {
 #if defined(__x86_64__) && defined(__GNUC__)
   if (__builtin_cpu_supports("avx512f")) return fill_avx512;
+  if (__builtin_cpu_supports("avx2")) return fill_avx2;
 #endif
   return fill_generic;
 }

@@ -243,6 +243,7 @@ std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const 
     DepthSpan span;
     span.t = &t;
     span.planes = planes;
+    span.width = std::int64_t(width);
     edge_spans(e, r.ymin, r.ymax, r.xmin, r.xmax,
                [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
                  span.fy = float(j) + 0.5f - t.oy;

@@ -85,9 +85,12 @@ template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
 std::uint64_t span_generic(const DepthSpan& a) {
   return span_kernel<kFunc, kWrite, kSmooth, kPerspective>(a);
 }
-// Eight pixels at a time with AVX2; the lanes past the span's end are masked, and masked
-// loads and stores never touch their memory, so short spans (most of a detailed model's)
-// need no scalar tail.
+// Eight pixels at a time with AVX2, in groups that start at multiples of eight, so short
+// spans (most of a detailed model's) need no scalar head or tail. A group never leaves the
+// span's tile (tiles start at multiples of 64), and the tile's thread alone touches it, so
+// the lanes outside the span are read and written back unchanged with plain loads and
+// stores: AVX2's masked stores are microcoded and slow on some processors (AMD's Zen 2
+// and 3). Only a group that runs past the end of the row keeps masked loads and stores.
 template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
 [[gnu::target("avx2")]] std::uint64_t span_avx2(const DepthSpan& a) {
   const TriangleRecord& t = *a.t;
@@ -113,9 +116,13 @@ template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
   auto* zrow = reinterpret_cast<int*>(a.zrow);
   auto* crow = reinterpret_cast<int*>(a.row);
   std::uint64_t written = 0;
-  for (std::int64_t i = a.i0; i <= a.i1; i += 8) {
+  const std::int64_t last_whole = a.width - 8;  // the last group that fits in the row
+  for (std::int64_t i = a.i0 & ~std::int64_t(7); i <= a.i1; i += 8) {
     const auto base = std::int32_t(i);
-    const __m256i in_span = _mm256_cmpgt_epi32(_mm256_set1_epi32(std::int32_t(a.i1 - i + 1)), lane);
+    const __m256i in_span =
+        _mm256_and_si256(_mm256_cmpgt_epi32(lane, _mm256_set1_epi32(std::int32_t(a.i0 - i - 1))),
+                         _mm256_cmpgt_epi32(_mm256_set1_epi32(std::int32_t(a.i1 - i + 1)), lane));
+    const bool whole = i <= last_whole;
     const __m256 fx = _mm256_sub_ps(
         _mm256_add_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(base), lane)), half),
         ox);
@@ -126,7 +133,8 @@ template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
     const __m128i hi = _mm256_cvttpd_epi32(_mm256_add_pd(
         _mm256_mul_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(z, 1)), depth_max), half_d));
     const __m256i incoming = _mm256_set_m128i(hi, lo);
-    const __m256i stored = _mm256_maskload_epi32(zrow + i, in_span);
+    const __m256i stored = whole ? _mm256_loadu_si256(reinterpret_cast<const __m256i*>(zrow + i))
+                                 : _mm256_maskload_epi32(zrow + i, in_span);
     // Depths are below 2^24: signed comparisons order them as unsigned ones.
     __m256i pass =
         kFunc == CompareFunc::less
@@ -135,7 +143,14 @@ template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
     pass = _mm256_and_si256(pass, in_span);
     const int bits = _mm256_movemask_ps(_mm256_castsi256_ps(pass));
     if (bits == 0) continue;
-    if constexpr (kWrite) _mm256_maskstore_epi32(zrow + i, pass, incoming);
+    if constexpr (kWrite) {
+      if (whole) {
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(zrow + i),
+                            _mm256_blendv_epi8(stored, incoming, pass));
+      } else {
+        _mm256_maskstore_epi32(zrow + i, pass, incoming);
+      }
+    }
     __m256i color = flat;
     if constexpr (kSmooth) {
       __m256 scale = one;
@@ -154,7 +169,12 @@ template <CompareFunc kFunc, bool kWrite, bool kSmooth, bool kPerspective>
       }
       color = packed;
     }
-    _mm256_maskstore_epi32(crow + i, pass, color);
+    if (whole) {
+      auto* c = reinterpret_cast<__m256i*>(crow + i);
+      _mm256_storeu_si256(c, _mm256_blendv_epi8(_mm256_loadu_si256(c), color, pass));
+    } else {
+      _mm256_maskstore_epi32(crow + i, pass, color);
+    }
     written += std::uint64_t(__builtin_popcount(unsigned(bits)));
   }
   return written;

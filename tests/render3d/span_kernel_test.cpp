@@ -21,6 +21,7 @@ using rastrum::test_support::Rng;
 struct Scene {
   std::vector<float> positions, colors;
   r3::RenderState state;
+  int width = 150, height = 130;
 };
 
 Scene random_scene(std::uint64_t seed) {
@@ -34,8 +35,14 @@ Scene random_scene(std::uint64_t seed) {
     s.colors.insert(s.colors.end(),
                     {float(rng.unit()), float(rng.unit()), float(rng.unit()), float(rng.unit())});
   }
+  // A width of 150 leaves a last group of lanes that runs past the row's end; 136 is a
+  // whole number of groups but not of tiles.
+  s.width = seed % 2 == 0 ? 136 : 150;
   r3::RenderState& st = s.state;
-  st.set_viewport_to(150, 130);
+  st.set_viewport_to(s.width, s.height);
+  // Sometimes a scissor box whose edges cut groups of lanes: the pixels outside it but in
+  // a group must come out unchanged.
+  if (seed % 3 == 0) st.scissor = {true, 13, 7, 101, 97};
   st.depth_test = true;
   st.depth_func = rng.below(2) == 0 ? r3::CompareFunc::less : r3::CompareFunc::lequal;
   st.depth_mask = rng.below(4) != 0;
@@ -50,7 +57,7 @@ Scene random_scene(std::uint64_t seed) {
 
 std::vector<std::uint8_t> draw(const Scene& s, int threads, bool kernels) {
   r3::detail::disable_depth_span_kernels(!kernels);
-  auto fb = r3::Framebuffer::create(150, 130);
+  auto fb = r3::Framebuffer::create(s.width, s.height);
   EXPECT_TRUE(fb.ok());
   fb->clear_color({0, 0, 0, 255});
   // A depth buffer with structure, so both depth functions meet equal values too.
