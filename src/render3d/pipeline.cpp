@@ -350,6 +350,7 @@ struct Renderer::Impl {
   std::vector<std::uint8_t> tile_seen, tile_drawn;  // per tile: listed; a draw touches it
 
   void queue_for(Framebuffer& target);
+  void list_tile(std::uint32_t tile);  // the flush visits it
   void mark_tiles(const std::vector<std::uint32_t>& touched);
   void flush();
 
@@ -553,8 +554,7 @@ void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
                      o.write_mask != 0xFFFFFFFFu || fragment.polygon_stipple != nullptr ||
                      fragment.line_stipple || offset || unfilled || s.point_smooth ||
                      s.line_smooth || s.polygon_smooth;
-  grid.columns = (target.width() + detail::kTileSize - 1) / detail::kTileSize;
-  grid.rows = (target.height() + detail::kTileSize - 1) / detail::kTileSize;
+  grid = detail::tile_grid(target.width(), target.height());
 }
 
 inline WindowVertex Renderer::Impl::to_window(const float* v) const {
@@ -1037,8 +1037,7 @@ void Renderer::Impl::point(std::uint32_t a, Chunk& chunk, DrawStats& st) {
 }
 
 void Renderer::Impl::queue_for(Framebuffer& target) {
-  const TileGrid g{(target.width() + detail::kTileSize - 1) / detail::kTileSize,
-                   (target.height() + detail::kTileSize - 1) / detail::kTileSize};
+  const TileGrid g = detail::tile_grid(target.width(), target.height());
   if (pending_target != &target || pending_grid.columns != g.columns ||
       pending_grid.rows != g.rows) {
     flush();
@@ -1049,13 +1048,17 @@ void Renderer::Impl::queue_for(Framebuffer& target) {
   tile_drawn.resize(std::size_t(g.count()));
 }
 
+void Renderer::Impl::list_tile(std::uint32_t t) {
+  if (!tile_seen[t]) {
+    tile_seen[t] = 1;
+    tile_list.push_back(t);
+  }
+}
+
 void Renderer::Impl::mark_tiles(const std::vector<std::uint32_t>& touched) {
   for (std::uint32_t t : touched) {
     tile_drawn[t] = 1;
-    if (!tile_seen[t]) {
-      tile_seen[t] = 1;
-      tile_list.push_back(t);
-    }
+    list_tile(t);
   }
 }
 
@@ -1143,8 +1146,7 @@ void Renderer::clear(Framebuffer& target, const RenderState& state, const ClearR
     // find it in that thread's cache.
     const ClearOp c = make_clear_op(target, state, request);
     if (c.empty()) return;
-    const TileGrid g{(target.width() + detail::kTileSize - 1) / detail::kTileSize,
-                     (target.height() + detail::kTileSize - 1) / detail::kTileSize};
+    const TileGrid g = detail::tile_grid(target.width(), target.height());
     const int threads = m.pool.threads();
     m.pool.run_owned(
         std::size_t(g.count()),
@@ -1162,13 +1164,8 @@ void Renderer::clear(Framebuffer& target, const RenderState& state, const ClearR
   // Every tile the clear meets is visited by the flush.
   const TileGrid& g = m.pending_grid;
   for (std::int64_t ty = c.y0 / detail::kTileSize; ty <= (c.y1 - 1) / detail::kTileSize; ++ty) {
-    for (std::int64_t tx = c.x0 / detail::kTileSize; tx <= (c.x1 - 1) / detail::kTileSize; ++tx) {
-      const std::uint32_t t = std::uint32_t(ty * g.columns + tx);
-      if (!m.tile_seen[t]) {
-        m.tile_seen[t] = 1;
-        m.tile_list.push_back(t);
-      }
-    }
+    for (std::int64_t tx = c.x0 / detail::kTileSize; tx <= (c.x1 - 1) / detail::kTileSize; ++tx)
+      m.list_tile(std::uint32_t(ty * g.columns + tx));
   }
 }
 

@@ -138,6 +138,11 @@ struct TileGrid {
   int count() const { return columns * rows; }
 };
 
+// The tiles that cover a width x height framebuffer.
+inline TileGrid tile_grid(int width, int height) {
+  return {(width + kTileSize - 1) / kTileSize, (height + kTileSize - 1) / kTileSize};
+}
+
 // The pixels of tile `tile` (row-major), which may reach past the framebuffer's edge.
 inline PixelRect tile_rect(const TileGrid& grid, int tile) {
   const std::int64_t tx = tile % grid.columns, ty = tile / grid.columns;
