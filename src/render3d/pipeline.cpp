@@ -87,6 +87,14 @@ void apply_clear(Framebuffer& target, const ClearOp& c, PixelRect box, bool keep
   if (x0 >= x1 || y0 >= y1) return;
   const std::size_t width = std::size_t(target.width());
   auto* words = reinterpret_cast<std::uint32_t*>(target.color().pixels().data());
+  if (keep_in_cache && x0 == 0 && x1 == std::int64_t(width) &&
+      (!c.color || c.color_mask == 0xFFFFFFFFu)) {
+    // Whole rows: one contiguous fill of each buffer.
+    const std::size_t first = std::size_t(y0) * width, count = std::size_t(y1 - y0) * width;
+    if (c.color) detail::fill_words(words + first, count, c.color_word);
+    if (c.depth) detail::fill_words(target.depth().data() + first, count, c.depth_value);
+    return;
+  }
   const auto fill = [&](std::uint32_t* row, std::uint32_t value) {
 #if defined(__SSE2__)
     if (!keep_in_cache && (reinterpret_cast<std::uintptr_t>(row + x0) & 15) == 0 &&
@@ -1142,16 +1150,19 @@ void Renderer::clear(Framebuffer& target, const RenderState& state, const ClearR
       clear_buffers(target, state, request);
       return;
     }
-    // The whole buffer, each tile by the thread that owns it, so that the draws to come
-    // find it in that thread's cache.
+    // The whole buffer, each row of tiles by the thread that owns it, so that the draws to
+    // come find it in that thread's cache.
     const ClearOp c = make_clear_op(target, state, request);
     if (c.empty()) return;
     const TileGrid g = detail::tile_grid(target.width(), target.height());
     const int threads = m.pool.threads();
     m.pool.run_owned(
-        std::size_t(g.count()),
-        [&](std::size_t t) { return detail::tile_owner(g, int(t), threads); },
-        [&](std::size_t t, int) { apply_clear(target, c, detail::tile_rect(g, int(t)), true); });
+        std::size_t(g.rows),
+        [&](std::size_t row) { return detail::tile_owner(g, int(row) * g.columns, threads); },
+        [&](std::size_t row, int) {
+          const auto y0 = std::int64_t(row) * detail::kTileSize;
+          apply_clear(target, c, {0, y0, target.width() - 1, y0 + detail::kTileSize - 1}, true);
+        });
     return;
   }
   const ClearOp c = make_clear_op(target, state, request);

@@ -153,8 +153,9 @@ inline PixelRect tile_rect(const TileGrid& grid, int tile) {
 // words[0, count) = value, with the widest stores the processor has.
 void fill_words(std::uint32_t* words, std::size_t count, std::uint32_t value);
 
-// Which of `threads` threads owns a tile: diagonal stripes (a checkerboard for two), so
-// that every thread's tiles spread over the whole picture and share its load.
+// Which of `threads` threads owns a tile: rows of tiles in turn, so that every thread's
+// tiles spread over the whole picture and share its load, and a thread's tiles in one row
+// are a contiguous band of memory (the whole-buffer clear fills each band in one go).
 inline int tile_owner(const TileGrid& grid, int tile, int threads) {
   return (tile / grid.columns) % threads;
 }
