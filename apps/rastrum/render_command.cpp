@@ -61,10 +61,8 @@ int run_render(const RenderArgs& args) {
                 "rastrum: refusing to write PNG data to a terminal; redirect standard "
                 "output or use -o FILE");
 
-  scene::Scene scene;
-  if (showcase) {
-    scene = scene::showcase_scene();
-  } else {
+  scene::Scene scene;  // the showcase renders its own
+  if (!showcase) {
     const std::string source = from_stdin ? "<stdin>" : args.scene;
     if (!from_stdin) {
       std::error_code ec;
@@ -85,7 +83,7 @@ int run_render(const RenderArgs& args) {
   scene::RenderOptions options;
   options.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
   options.threads = args.threads;
-  auto image = scene::render_scene(scene, options);
+  auto image = showcase ? scene::render_showcase(options) : scene::render_scene(scene, options);
   bar.finish();
   if (!image) return fail(kExitFailure, "rastrum: cannot render: " + image.error().message);
 

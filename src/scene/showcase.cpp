@@ -9,6 +9,7 @@
 #include "rastrum/fractal/ifs.hpp"
 #include "rastrum/fractal/render.hpp"
 #include "rastrum/render3d/transform3d.hpp"
+#include "scene/showcase_gl_p.hpp"
 
 #include <algorithm>
 #include <array>
@@ -902,8 +903,11 @@ constexpr int kRow6Top = kRow5Bottom - kGap - 1;
 constexpr int kRow6Bottom = kRow6Top - kFractalHeight + 1;
 constexpr int k3dHeight = 300;
 constexpr int kRow7Top = kRow6Bottom - kGap - 1;
-constexpr int kRow7Bottom = kMargin;
-static_assert(kRow7Top - kRow7Bottom + 1 == k3dHeight);
+constexpr int kRow7Bottom = kRow7Top - k3dHeight + 1;
+constexpr int kGlHeight = 300;
+constexpr int kRow8Top = kRow7Bottom - kGap - 1;
+constexpr int kRow8Bottom = kMargin;
+static_assert(kRow8Top - kRow8Bottom + 1 == kGlHeight);
 constexpr int kCol1 = kMargin, kCol2 = kMargin + 320 + kGap, kCol3 = kCol2 + 300 + kGap;
 
 const ShowcasePanel kPanels[] = {
@@ -947,12 +951,27 @@ const ShowcasePanel kPanels[] = {
      "mixing in linear light and in code values",
      {kCol2, kRow5Bottom, kShowcaseWidth - kMargin - 1, kRow5Top},
      panel_color_models},
+    {"OpenGL 1.x: a robot arm on the matrix stack in linear fog; antialiased lines and smooth "
+     "points blended over a stippled polygon; a lit torus with polygon-offset outlines",
+     {kMargin, kRow8Bottom, kShowcaseWidth - kMargin - 1, kRow8Top},
+     add_card},
 };
+
+const PixelRect& gl_panel_area() {
+  return kPanels[std::size(kPanels) - 1].area;
+}
 
 }  // namespace
 
 std::span<const ShowcasePanel> showcase_panels() {
   return kPanels;
+}
+
+Result<Image> render_showcase(const RenderOptions& options) {
+  auto image = render_scene(showcase_scene(), options);
+  if (!image) return image;
+  if (Status s = detail::draw_gl_panel(*image, gl_panel_area()); !s) return make_error(s.message());
+  return image;
 }
 
 Scene showcase_scene() {

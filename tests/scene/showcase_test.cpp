@@ -176,5 +176,38 @@ TEST(SceneShowcase, TranslucentTilingIsOneFlatColour) {
   EXPECT_EQ(other, 0u);
 }
 
+// The OpenGL panel: the whole poster is the scene's picture except inside that panel's
+// cells, where three GL programs drew; each cell holds a picture, the same every time.
+TEST(SceneShowcase, OpenGlPanelDrawsItsProgramsOverItsCard) {
+  const ShowcasePanel& gl = showcase_panels().back();
+  ASSERT_NE(gl.name.find("OpenGL"), std::string_view::npos);
+  auto scene_only = render_scene(showcase_scene());
+  auto poster = render_showcase();
+  ASSERT_TRUE(scene_only.ok() && poster.ok()) << poster.error().message;
+  auto again = render_showcase();
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(*poster, *again);
+  std::size_t changed_outside = 0;
+  // Changed pixels per third of the panel (one cell each).
+  std::size_t changed[3] = {0, 0, 0};
+  std::size_t outline = 0;  // the torus wireframe's colour
+  const std::int64_t third = (gl.area.xmax - gl.area.xmin + 1) / 3;
+  for (int j = 0; j < poster->height(); ++j)
+    for (int i = 0; i < poster->width(); ++i) {
+      const Rgba8 p = poster->at(i, j);
+      if (p == Rgba8{242, 230, 153, 255}) ++outline;
+      if (p == scene_only->at(i, j)) continue;
+      if (!gl.area.contains(i, j)) {
+        ++changed_outside;
+        continue;
+      }
+      ++changed[std::min<std::int64_t>(2, (i - gl.area.xmin) / third)];
+    }
+  EXPECT_EQ(changed_outside, 0u);
+  for (const std::size_t n : changed)
+    EXPECT_GT(n, 20000u);  // the cells are about 300 x 270 pixels
+  EXPECT_GT(outline, 500u);
+}
+
 }  // namespace
 }  // namespace rastrum::scene

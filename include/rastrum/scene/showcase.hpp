@@ -1,6 +1,7 @@
-// The built-in showcase: a poster of what rastrum draws, made only of scene shapes (so it
-// renders through the same path as any scene file). Each panel is a function that adds
-// its shapes inside its area; later capabilities add panels to the list.
+// The built-in showcase: a poster of what rastrum draws, made of scene shapes (so it
+// renders through the same path as any scene file) and, in its last panel, of pictures
+// drawn through the OpenGL 1.x front end. Each panel is a function that adds its shapes
+// inside its area; later capabilities add panels to the list.
 #pragma once
 
 #include <span>
@@ -13,7 +14,7 @@
 namespace rastrum::scene {
 
 inline constexpr int kShowcaseWidth = 1024;
-inline constexpr int kShowcaseHeight = 2380;
+inline constexpr int kShowcaseHeight = 2700;
 
 struct ShowcasePanel {
   std::string_view name;
@@ -25,7 +26,10 @@ struct ShowcasePanel {
 // The panels, in drawing order.
 std::span<const ShowcasePanel> showcase_panels();
 
-// The whole poster as a scene.
+// The poster's scene shapes: every panel, the OpenGL one as its empty card.
 Scene showcase_scene();
+
+// The whole poster: the scene rendered, then the OpenGL panel's pictures drawn in.
+Result<Image> render_showcase(const RenderOptions& options = {});
 
 }  // namespace rastrum::scene

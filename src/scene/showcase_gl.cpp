@@ -1,0 +1,261 @@
+// The showcase's OpenGL 1.x panel: three small programs written against the GL front end
+// (rastrum::gl::Context, the same state machine the C API and GLUT drive), each drawn in a
+// context of its cell's size and laid over the poster.
+#include <GL/gl.h>
+
+#include <array>
+#include <cmath>
+#include <memory>
+
+#include "rastrum/gl/context.hpp"
+#include "scene/showcase_gl_p.hpp"
+
+namespace rastrum::scene::detail {
+
+namespace {
+
+using gl::Context;
+
+constexpr double kPi = 3.14159265358979323846;
+
+void set_background(Context& c) {
+  c.ClearColor(28 / 255.0f, 30 / 255.0f, 40 / 255.0f, 1);
+  c.ClearDepth(1);
+  c.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void perspective(Context& c, int width, int height, double fovy_deg, double near_val,
+                 double far_val) {
+  const double top = near_val * std::tan(fovy_deg * kPi / 360);
+  const double right = top * double(width) / double(height);
+  c.MatrixMode(GL_PROJECTION);
+  c.LoadIdentity();
+  c.Frustum(-right, right, -top, top, near_val, far_val);
+  c.MatrixMode(GL_MODELVIEW);
+  c.LoadIdentity();
+}
+
+// A box from -1 to 1 on each axis, one normal per face, as a display list's body.
+void unit_box(Context& c) {
+  static constexpr float kFaces[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                         {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+  c.Begin(GL_QUADS);
+  for (const auto& n : kFaces) {
+    // Two axes across the face, ordered so that the quad winds counter-clockwise.
+    const int axis = n[0] != 0 ? 0 : (n[1] != 0 ? 1 : 2);
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const float s = n[axis];
+    c.Normal(n[0], n[1], n[2]);
+    const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int k = 0; k < 4; ++k) {
+      const int at = s > 0 ? k : 3 - k;
+      float p[3];
+      p[axis] = s;
+      p[u] = corners[at][0];
+      p[v] = corners[at][1];
+      c.Vertex(p[0], p[1], p[2], 1);
+    }
+  }
+  c.End();
+}
+
+// (1) A robot arm on the matrix stack: shoulder, elbow and a two-fingered hand, each
+// segment the same display list scaled, lit by one light, fading into linear fog.
+void robot_arm(Context& c, int width, int height) {
+  set_background(c);
+  perspective(c, width, height, 40, 1, 30);
+  const GLfloat light[4] = {0.4f, 1, 1, 0};
+  c.Light(GL_LIGHT0, GL_POSITION, light);
+  c.Enable(GL_LIGHTING);
+  c.Enable(GL_LIGHT0);
+  c.Enable(GL_DEPTH_TEST);
+  c.Enable(GL_NORMALIZE);
+  c.Enable(GL_COLOR_MATERIAL);
+  c.ColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+  const GLfloat fog[4] = {28 / 255.0f, 30 / 255.0f, 40 / 255.0f, 1};
+  c.Enable(GL_FOG);
+  c.Fog(GL_FOG_MODE, float(GL_LINEAR));
+  c.Fog(GL_FOG_START, 8);
+  c.Fog(GL_FOG_END, 17);
+  c.Fog(GL_FOG_COLOR, fog);
+  const GLuint box = c.GenLists(1);
+  c.NewList(box, GL_COMPILE);
+  unit_box(c);
+  c.EndList();
+  // The floor: a grid of tiles running into the fog.
+  c.Translate(0, -1.5, -9);
+  c.Rotate(24, 1, 0, 0);
+  for (int i = -6; i <= 6; ++i)
+    for (int k = -8; k <= 3; ++k) {
+      const bool dark = (i + k) % 2 == 0;
+      c.Color(dark ? 0.25f : 0.55f, dark ? 0.27f : 0.57f, dark ? 0.32f : 0.62f, 1);
+      c.PushMatrix();
+      c.Translate(i, -0.05, k);
+      c.Scale(0.5, 0.05, 0.5);
+      c.CallList(box);
+      c.PopMatrix();
+    }
+  // The arm: each joint a rotation, each segment a scaled box, as the notes' hierarchy.
+  c.Translate(-1.7, 0, 0.5);
+  c.Scale(1.15, 1.15, 1.15);
+  c.Color(0.5f, 0.5f, 0.55f, 1);
+  c.PushMatrix();
+  c.Scale(0.7, 0.3, 0.7);  // the base
+  c.CallList(box);
+  c.PopMatrix();
+  c.Rotate(-30, 0, 1, 0);
+  c.Translate(0, 0.3, 0);
+  c.Rotate(65, 0, 0, 1);  // shoulder
+  c.Translate(1.0, 0, 0);
+  c.Color(0.85f, 0.45f, 0.1f, 1);
+  c.PushMatrix();
+  c.Scale(1.0, 0.25, 0.3);
+  c.CallList(box);
+  c.PopMatrix();
+  c.Translate(1.0, 0, 0);
+  c.Rotate(-80, 0, 0, 1);  // elbow
+  c.Translate(0.8, 0, 0);
+  c.Color(0.2f, 0.55f, 0.85f, 1);
+  c.PushMatrix();
+  c.Scale(0.8, 0.2, 0.25);
+  c.CallList(box);
+  c.PopMatrix();
+  c.Translate(0.8, 0, 0);
+  c.Color(0.9f, 0.85f, 0.3f, 1);
+  for (const double finger : {25.0, -25.0}) {
+    c.PushMatrix();
+    c.Rotate(finger, 0, 0, 1);
+    c.Translate(0.3, 0, 0);
+    c.Scale(0.3, 0.06, 0.12);
+    c.CallList(box);
+    c.PopMatrix();
+  }
+  c.DeleteLists(box, 1);
+}
+
+// (2) Blending: a stippled polygon under a fan of antialiased lines of growing width and
+// smooth points, all blended with GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA.
+void smooth_lines(Context& c, int width, int height) {
+  set_background(c);
+  c.MatrixMode(GL_PROJECTION);
+  c.LoadIdentity();
+  c.Ortho(-1.0 * width / height, 1.0 * width / height, -1, 1, -1, 1);
+  c.MatrixMode(GL_MODELVIEW);
+  c.LoadIdentity();
+  std::array<GLubyte, 128> stipple{};
+  for (int row = 0; row < 32; ++row)
+    for (int byte = 0; byte < 4; ++byte)
+      stipple[std::size_t(4 * row + byte)] = ((row / 4) % 2 == 0) ? 0xCC : 0x33;
+  c.Enable(GL_POLYGON_STIPPLE);
+  c.PolygonStipple(stipple.data());
+  c.Color(0.3f, 0.35f, 0.5f, 1);
+  c.Begin(GL_POLYGON);
+  for (int k = 0; k < 7; ++k) {
+    const double a = 2 * kPi * k / 7 + 0.3;
+    c.Vertex(float(0.8 * std::cos(a)), float(0.8 * std::sin(a)), 0, 1);
+  }
+  c.End();
+  c.Disable(GL_POLYGON_STIPPLE);
+  c.Enable(GL_BLEND);
+  c.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  c.Enable(GL_LINE_SMOOTH);
+  c.Hint(GL_LINE_SMOOTH_HINT, GL_NICEST);
+  constexpr int kLines = 14;
+  for (int k = 0; k < kLines; ++k) {
+    const double a = kPi * (k + 0.5) / kLines;
+    const float t = float(k) / (kLines - 1);
+    c.LineWidth(1 + 3 * t);
+    c.Begin(GL_LINES);
+    c.Color(1, 0.55f + 0.4f * t, 0.2f, 0.9f);
+    c.Vertex(0, -0.9f, 0, 1);
+    c.Color(0.3f, 0.8f, 1 - 0.5f * t, 0.6f);
+    c.Vertex(float(0.95 * std::cos(a) * width / height), float(-0.9 + 1.75 * std::sin(a)), 0, 1);
+    c.End();
+  }
+  c.Enable(GL_POINT_SMOOTH);
+  c.PointSize(9);
+  c.Begin(GL_POINTS);
+  for (int k = 0; k < 9; ++k) {
+    c.Color(1, 1, 1, 0.35f + 0.07f * k);
+    c.Vertex(float(-1.1 + 0.27 * k), 0.78f, 0, 1);
+  }
+  c.End();
+}
+
+// (3) Polygon offset: a lit solid torus with its wireframe drawn over it, the filled
+// faces pushed back so that the lines win the depth test without stitching.
+void offset_outlines(Context& c, int width, int height) {
+  set_background(c);
+  perspective(c, width, height, 35, 1, 20);
+  const GLfloat light[4] = {-0.5f, 1, 1, 0};
+  const GLfloat white[4] = {1, 1, 1, 1};
+  const GLfloat body[4] = {0.55f, 0.2f, 0.6f, 1};
+  c.Light(GL_LIGHT0, GL_POSITION, light);
+  c.Material(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, body);
+  c.Material(GL_FRONT, GL_SPECULAR, white);
+  c.Material(GL_FRONT, GL_SHININESS, 40);
+  c.Enable(GL_DEPTH_TEST);
+  c.Enable(GL_CULL_FACE);
+  c.Translate(0, 0, -6);
+  c.Rotate(60, 1, 0, 0);
+  c.Rotate(20, 0, 1, 0);
+  constexpr int kRings = 24, kSides = 12;
+  constexpr double kMajor = 1.3, kMinor = 0.5;
+  const auto vertex = [&](int ring, int side) {
+    const double u = 2 * kPi * ring / kRings, v = 2 * kPi * side / kSides;
+    const double nx = std::cos(u) * std::cos(v), ny = std::sin(u) * std::cos(v), nz = std::sin(v);
+    c.Normal(float(nx), float(ny), float(nz));
+    c.Vertex(float(kMajor * std::cos(u) + kMinor * nx), float(kMajor * std::sin(u) + kMinor * ny),
+             float(kMinor * nz), 1);
+  };
+  const auto torus = [&] {
+    for (int ring = 0; ring < kRings; ++ring) {
+      c.Begin(GL_QUAD_STRIP);
+      for (int side = 0; side <= kSides; ++side) {
+        vertex(ring + 1, side);
+        vertex(ring, side);
+      }
+      c.End();
+    }
+  };
+  c.Enable(GL_LIGHTING);
+  c.Enable(GL_LIGHT0);
+  c.Enable(GL_POLYGON_OFFSET_FILL);
+  c.PolygonOffset(1, 1);
+  c.ShadeModel(GL_SMOOTH);
+  torus();
+  c.Disable(GL_POLYGON_OFFSET_FILL);
+  c.Disable(GL_LIGHTING);
+  c.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  c.Color(0.95f, 0.9f, 0.6f, 1);
+  torus();
+}
+
+}  // namespace
+
+Status draw_gl_panel(Image& poster, const PixelRect& area) {
+  constexpr int kInset = 16, kGap = 12, kCells = 3;
+  const int w = int(area.xmax - area.xmin + 1), h = int(area.ymax - area.ymin + 1);
+  const int cell_w = (w - 2 * kInset - (kCells - 1) * kGap) / kCells;
+  const int cell_h = h - 2 * kInset;
+  void (*const programs[kCells])(Context&, int, int) = {robot_arm, smooth_lines, offset_outlines};
+  for (int k = 0; k < kCells; ++k) {
+    auto context = Context::create(cell_w, cell_h);
+    if (!context) return context.error();
+    Context& c = **context;
+    c.Viewport(0, 0, cell_w, cell_h);
+    programs[k](c, cell_w, cell_h);
+    c.Finish();
+    if (c.GetError() != GL_NO_ERROR) return make_error("showcase: a GL panel program failed");
+    const Image& picture = c.framebuffer().color();
+    const int x0 = int(area.xmin) + kInset + k * (cell_w + kGap), y0 = int(area.ymin) + kInset;
+    for (int j = 0; j < cell_h; ++j)
+      for (int i = 0; i < cell_w; ++i) {
+        const Rgba8 p = picture.at(i, j);
+        poster.at(x0 + i, y0 + j) = {p.r, p.g, p.b, 255};
+      }
+  }
+  return {};
+}
+
+}  // namespace rastrum::scene::detail
