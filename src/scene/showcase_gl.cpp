@@ -82,52 +82,46 @@ void robot_arm(Context& c, int width, int height) {
   c.NewList(box, GL_COMPILE);
   unit_box(c);
   c.EndList();
+  // A part: the box scaled in the current frame, which it leaves as it was.
+  const auto part = [&](float r, float g, float b, double sx, double sy, double sz) {
+    c.Color(r, g, b, 1);
+    c.PushMatrix();
+    c.Scale(sx, sy, sz);
+    c.CallList(box);
+    c.PopMatrix();
+  };
   // The floor: a grid of tiles running into the fog.
   c.Translate(0, -1.5, -9);
   c.Rotate(24, 1, 0, 0);
   for (int i = -6; i <= 6; ++i)
     for (int k = -8; k <= 3; ++k) {
-      const bool dark = (i + k) % 2 == 0;
-      c.Color(dark ? 0.25f : 0.55f, dark ? 0.27f : 0.57f, dark ? 0.32f : 0.62f, 1);
+      const float shade = (i + k) % 2 == 0 ? 0.0f : 0.3f;
       c.PushMatrix();
       c.Translate(i, -0.05, k);
-      c.Scale(0.5, 0.05, 0.5);
-      c.CallList(box);
+      part(0.25f + shade, 0.27f + shade, 0.32f + shade, 0.5, 0.05, 0.5);
       c.PopMatrix();
     }
-  // The arm: each joint a rotation, each segment a scaled box, as the notes' hierarchy.
+  // The arm, as the notes' hierarchy: each joint a rotation about z at the end of the
+  // segment before, each segment a part centred half its length further on.
+  const auto joint = [&](double angle, double half_length) {
+    c.Rotate(angle, 0, 0, 1);
+    c.Translate(half_length, 0, 0);
+  };
   c.Translate(-1.7, 0, 0.5);
   c.Scale(1.15, 1.15, 1.15);
-  c.Color(0.5f, 0.5f, 0.55f, 1);
-  c.PushMatrix();
-  c.Scale(0.7, 0.3, 0.7);  // the base
-  c.CallList(box);
-  c.PopMatrix();
+  part(0.5f, 0.5f, 0.55f, 0.7, 0.3, 0.7);  // the base
   c.Rotate(-30, 0, 1, 0);
   c.Translate(0, 0.3, 0);
-  c.Rotate(65, 0, 0, 1);  // shoulder
+  joint(65, 1.0);  // shoulder
+  part(0.85f, 0.45f, 0.1f, 1.0, 0.25, 0.3);
   c.Translate(1.0, 0, 0);
-  c.Color(0.85f, 0.45f, 0.1f, 1);
-  c.PushMatrix();
-  c.Scale(1.0, 0.25, 0.3);
-  c.CallList(box);
-  c.PopMatrix();
-  c.Translate(1.0, 0, 0);
-  c.Rotate(-80, 0, 0, 1);  // elbow
+  joint(-80, 0.8);  // elbow
+  part(0.2f, 0.55f, 0.85f, 0.8, 0.2, 0.25);
   c.Translate(0.8, 0, 0);
-  c.Color(0.2f, 0.55f, 0.85f, 1);
-  c.PushMatrix();
-  c.Scale(0.8, 0.2, 0.25);
-  c.CallList(box);
-  c.PopMatrix();
-  c.Translate(0.8, 0, 0);
-  c.Color(0.9f, 0.85f, 0.3f, 1);
   for (const double finger : {25.0, -25.0}) {
     c.PushMatrix();
-    c.Rotate(finger, 0, 0, 1);
-    c.Translate(0.3, 0, 0);
-    c.Scale(0.3, 0.06, 0.12);
-    c.CallList(box);
+    joint(finger, 0.3);
+    part(0.9f, 0.85f, 0.3f, 0.3, 0.06, 0.12);
     c.PopMatrix();
   }
   c.DeleteLists(box, 1);
