@@ -129,15 +129,6 @@ void apply_clear(Framebuffer& target, const ClearOp& c, PixelRect box, bool keep
 void clear_buffers(Framebuffer& target, const RenderState& state, const ClearRequest& request) {
   const ClearOp c = make_clear_op(target, state, request);
   if (c.empty()) return;
-  const std::size_t pixels = std::size_t(target.width()) * std::size_t(target.height());
-  if (c.x0 == 0 && c.y0 == 0 && c.x1 == target.width() && c.y1 == target.height() &&
-      (!c.color || c.color_mask == 0xFFFFFFFFu)) {
-    // One contiguous fill of each whole buffer: memory bound.
-    auto* words = reinterpret_cast<std::uint32_t*>(target.color().pixels().data());
-    if (c.color) detail::fill_words(words, pixels, c.color_word);
-    if (c.depth) detail::fill_words(target.depth().data(), pixels, c.depth_value);
-    return;
-  }
   apply_clear(target, c, target.color().bounds(), true);
 }
 
