@@ -1061,6 +1061,21 @@ void Renderer::Impl::mark_tiles(const std::vector<std::uint32_t>& touched) {
   }
 }
 
+namespace {
+
+// Empties a chunk for reuse, keeping its buffers.
+void reset_chunk(detail::Chunk& chunk) {
+  for (std::uint32_t t : chunk.touched)
+    chunk.bins[t].clear();
+  chunk.touched.clear();
+  chunk.triangles.clear();
+  chunk.lines.clear();
+  chunk.points.clear();
+  chunk.pool.clear();
+}
+
+}  // namespace
+
 void Renderer::Impl::flush() {
   if (pending.empty()) return;
   // The fragment states point at the copies the operations hold.
@@ -1102,16 +1117,8 @@ void Renderer::Impl::flush() {
     tile_drawn[t] = 0;
   }
   tile_list.clear();
-  for (std::size_t c = 0; c < pending_chunks; ++c) {
-    Chunk& chunk = chunks[c];
-    for (std::uint32_t t : chunk.touched)
-      chunk.bins[t].clear();
-    chunk.touched.clear();
-    chunk.triangles.clear();
-    chunk.lines.clear();
-    chunk.points.clear();
-    chunk.pool.clear();
-  }
+  for (std::size_t c = 0; c < pending_chunks; ++c)
+    reset_chunk(chunks[c]);
   pending.clear();
   pending_chunks = 0;
   pending_primitives = 0;
@@ -1289,17 +1296,26 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
     const std::size_t step = arrays.edge_flag_stride == 0 ? 1 : arrays.edge_flag_stride;
     return edge_flags[std::size_t(v) * step] != 0 ? 1 : 0;
   };
+  // One thread draws each chunk as soon as it is set up, over the whole framebuffer: no
+  // tile order to keep, so no binning and no second visit of a triangle that crosses a
+  // tile's edge, and the chunk's records are still in the cache.
+  const bool in_order = m.pool.threads() == 1;
+  if (in_order) m.flush();
   for (std::size_t first_chunk = 0; first_chunk < total_chunks; first_chunk += kBatchChunks) {
     const std::size_t batch = std::min(kBatchChunks, total_chunks - first_chunk);
     const std::size_t batch_primitives =
         std::min(primitives, (first_chunk + batch) * kChunkPrimitives) -
         first_chunk * kChunkPrimitives;
-    if (m.pending_primitives + batch_primitives > kMaxPendingPrimitives) m.flush();
-    m.pending_primitives += batch_primitives;
-    const std::size_t base = m.pending_chunks;
+    if (!in_order) {
+      if (m.pending_primitives + batch_primitives > kMaxPendingPrimitives) m.flush();
+      m.pending_primitives += batch_primitives;
+    }
+    const std::size_t base = in_order ? 0 : m.pending_chunks;
     if (m.chunks.size() < base + batch) m.chunks.resize(base + batch);
-    for (std::size_t c = base; c < base + batch; ++c)
-      m.chunks[c].bins.resize(std::size_t(m.grid.count()));
+    for (std::size_t c = base; c < base + batch; ++c) {
+      m.chunks[c].in_order = in_order;
+      m.chunks[c].bins.resize(in_order ? 1 : std::size_t(m.grid.count()));
+    }
     m.pool.run(batch, [&](std::size_t c, int worker) {
       Chunk& chunk = m.chunks[base + c];
       Impl::Scratch& sc = m.scratch[std::size_t(worker)];
@@ -1379,12 +1395,18 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
           }
         }
       }
+      if (in_order) {
+        st.fragments = detail::raster_in_order(m.fragment, chunk);
+        reset_chunk(chunk);
+      }
       DrawStats& total = chunk_stats[c];
       total.primitives += st.primitives;
       total.clipped += st.clipped;
       total.culled += st.culled;
       total.triangles_rasterized += st.triangles_rasterized;
+      total.fragments += st.fragments;
     });
+    if (in_order) continue;
     // Queue the batch's chunks as one operation with the draw's fragment state.
     Impl::PendingOp op;
     op.fragment = m.fragment;
@@ -1405,6 +1427,7 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
     m.stats.clipped += st.clipped;
     m.stats.culled += st.culled;
     m.stats.triangles_rasterized += st.triangles_rasterized;
+    m.stats.fragments += st.fragments;
   }
   return {};
 }

@@ -14,6 +14,11 @@ namespace {
 constexpr std::int64_t kSmallBox = 64;
 
 void bin(const TileGrid& grid, PixelRect box, std::uint32_t entry, Chunk& chunk) {
+  if (chunk.in_order) {
+    if (chunk.bins[0].empty()) chunk.touched.push_back(0);
+    chunk.bins[0].push_back(entry);
+    return;
+  }
   // Boxes are inside the framebuffer (non-negative), so shifts divide by the tile size.
   static_assert(kTileSize == 64);
   const int tx0 = int(box.xmin >> 6), tx1 = int(box.xmax >> 6);
@@ -188,10 +193,10 @@ std::uint64_t raster_triangle(const FragmentState& s, const Chunk& chunk, const 
   if (fill_only && t.box.xmax - t.box.xmin < kSmallBox && t.box.ymax - t.box.ymin < kSmallBox) {
     if (r.empty()) return 0;
     // A group of 8 or 16 pixels at a time (AVX2 or AVX-512) from a multiple of the group:
-    // the extra pixels stay inside the tile (tiles start at multiples of 64) and fail the
-    // edge test because they are outside the triangle's box, so writing them back
-    // unchanged is safe. Only a viewport edge inside the group needs the pixel-exact loop
-    // below.
+    // the extra pixels stay inside the tile (tiles start at multiples of 64), which no
+    // other thread draws into, and fail the edge test because they are outside the
+    // triangle's box, so writing them back unchanged is safe. Only a viewport or clip edge
+    // inside the group needs the pixel-exact loop below.
     static const SmallFiller filler = small_fillers().front();
     const std::int64_t group = filler.lanes;
     const std::int64_t lo = r.xmin & ~(group - 1), hi = r.xmax | (group - 1);
@@ -813,11 +818,12 @@ void setup_point(const FragmentState& state, const TileGrid& grid, float x, floa
   bin(grid, p.square, kPointRecord << 30 | index, chunk);
 }
 
-std::uint64_t raster_tile(const FragmentState& state, const TileGrid& grid, const Chunk& chunk,
-                          int tile) {
-  const PixelRect clip = intersect(tile_rect(grid, tile), state.bounds);
+namespace {
+
+std::uint64_t raster_entries(const FragmentState& state, const Chunk& chunk,
+                             const std::vector<std::uint32_t>& entries, PixelRect clip) {
   std::uint64_t written = 0;
-  for (std::uint32_t entry : chunk.bins[std::size_t(tile)]) {
+  for (std::uint32_t entry : entries) {
     const std::uint32_t index = entry & ((1u << 30) - 1);
     if (state.general) {
       switch (entry >> 30) {
@@ -846,6 +852,18 @@ std::uint64_t raster_tile(const FragmentState& state, const TileGrid& grid, cons
     }
   }
   return written;
+}
+
+}  // namespace
+
+std::uint64_t raster_tile(const FragmentState& state, const TileGrid& grid, const Chunk& chunk,
+                          int tile) {
+  return raster_entries(state, chunk, chunk.bins[std::size_t(tile)],
+                        intersect(tile_rect(grid, tile), state.bounds));
+}
+
+std::uint64_t raster_in_order(const FragmentState& state, const Chunk& chunk) {
+  return raster_entries(state, chunk, chunk.bins[0], state.bounds);
 }
 
 }  // namespace rastrum::render3d::detail

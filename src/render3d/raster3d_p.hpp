@@ -129,6 +129,9 @@ struct alignas(64) Chunk {
   std::vector<std::vector<std::uint32_t>> bins;  // entry = kind << 30 | index
   std::vector<std::uint32_t> touched;            // tiles with a non-empty bin
   std::uint64_t rasterized = 0;
+  // One thread: every record goes to bins[0] in order, to be rasterized over the whole
+  // framebuffer by raster_in_order instead of tile by tile.
+  bool in_order = false;
 };
 
 enum RecordKind : std::uint32_t { kTriangleRecord = 0, kLineRecord = 1, kPointRecord = 2 };
@@ -183,6 +186,9 @@ void setup_point(const FragmentState& state, const TileGrid& grid, float x, floa
 // Returns the number of fragments written.
 std::uint64_t raster_tile(const FragmentState& state, const TileGrid& grid, const Chunk& chunk,
                           int tile);
+
+// Rasterizes every record of an in-order chunk (bins[0]) in order, inside the bounds.
+std::uint64_t raster_in_order(const FragmentState& state, const Chunk& chunk);
 
 // Fixed-point coverage for tests: calls emit(j, x0, x1) for each row of pixels inside the
 // triangle (fixed-point vertices in any order; zero area covers nothing) within `clip`.

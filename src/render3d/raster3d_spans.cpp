@@ -87,7 +87,8 @@ std::uint64_t span_generic(const DepthSpan& a) {
 }
 // Eight pixels at a time with AVX2, in groups that start at multiples of eight, so short
 // spans (most of a detailed model's) need no scalar head or tail. A group never leaves the
-// span's tile (tiles start at multiples of 64), and the tile's thread alone touches it, so
+// span's tile (tiles start at multiples of 64), and the tile's thread alone touches it
+// (with one thread, the renderer draws over the whole framebuffer in order), so
 // the lanes outside the span are read and written back unchanged with plain loads and
 // stores: AVX2's masked stores are microcoded and slow on some processors (AMD's Zen 2
 // and 3). Only a group that runs past the end of the row keeps masked loads and stores.

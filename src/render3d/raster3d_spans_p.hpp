@@ -19,7 +19,8 @@ struct DepthSpan {
   float fy = 0;  // the row's centre minus the reference point
   std::int64_t i0 = 0, i1 = -1;
   // Pixels in the row. Kernels may read and write back unchanged the pixels of an aligned
-  // group of lanes around the span, up to this end: the group stays in the span's tile.
+  // group of lanes around the span, up to this end: the group stays in the span's tile,
+  // which only one thread draws into (with one thread, the whole framebuffer is its own).
   std::int64_t width = 0;
   Rgba8* row = nullptr;
   std::uint32_t* zrow = nullptr;

@@ -326,7 +326,10 @@ class Renderer {
   // and depth stay in cache, in one parallel pass instead of one per draw. The pixels
   // are the same as without deferral. The target must stay alive and untouched until the
   // flush; a draw or clear for another target, or a queue grown past its bound, flushes
-  // first. Turning deferral off flushes.
+  // first. Turning deferral off flushes. A renderer of one thread has no tiles to share
+  // out: it draws each batch of primitives over the whole target as soon as the batch is
+  // set up, deferred or not, which is faster still (the records are then in cache and no
+  // primitive is visited once per tile it meets).
   void set_deferred(bool on);
   bool deferred() const;
   void flush();
