@@ -776,6 +776,75 @@ TEST(Renderer, SameBytesForAnyThreadCount) {
   EXPECT_EQ(images[0], images[2]);
 }
 
+TEST(Renderer, SmallFlatTrianglesLandInOrderAsTheExactCoverageSays) {
+  // W1's kind of draw (small flat triangles, no depth test): one thread rasterizes them in
+  // order over the whole framebuffer, two and three threads tile by tile. Every pixel must
+  // show the last triangle whose exact coverage holds its centre, in both, with a width
+  // that cuts the last group of pixels and a scissor box that cuts groups and tiles.
+  const int w = 301, h = 203;
+  Rng rng{77};
+  const int n = 4000;
+  std::vector<float> pos;
+  std::vector<std::uint8_t> col;
+  std::vector<std::array<std::int64_t, 6>> fixed;
+  for (int t = 0; t < n; ++t) {
+    const double size = t % 50 == 0 ? 0.3 : rng.uniform(0.01, 0.08);
+    const double cx = rng.uniform(-0.65, 0.65), cy = rng.uniform(-0.65, 0.65);
+    std::array<std::int64_t, 6> f{};
+    for (int k = 0; k < 3; ++k) {
+      // Multiples of 2^-10 in normalised device coordinates: the viewport transform is
+      // exact in float, so the snapped window coordinates are known exactly.
+      const float x = float(std::round((cx + rng.uniform(-size, size)) * 1024) / 1024);
+      const float y = float(std::round((cy + rng.uniform(-size, size)) * 1024) / 1024);
+      pos.insert(pos.end(), {x, y});
+      f[std::size_t(2 * k)] = std::int64_t(std::nearbyint((double(x) * (w / 2.0) + w / 2.0) * 256));
+      f[std::size_t(2 * k + 1)] =
+          std::int64_t(std::nearbyint((double(y) * (h / 2.0) + h / 2.0) * 256));
+      col.insert(col.end(), {std::uint8_t((t + 1) & 255), std::uint8_t((t + 1) >> 8), 7, 255});
+    }
+    fixed.push_back(f);
+  }
+  for (const bool scissor : {false, true}) {
+    const int sx = scissor ? 37 : 0, sy = scissor ? 21 : 0;
+    const int sw = scissor ? 201 : w, sh = scissor ? 150 : h;
+    std::vector<int> expected(std::size_t(w) * h, 0);
+    for (int t = 0; t < n; ++t) {
+      const auto& f = fixed[std::size_t(t)];
+      for (int j = sy; j < sy + sh; ++j) {
+        for (int i = sx; i < sx + sw; ++i) {
+          if (reference_inside({f[0], f[2], f[4]}, {f[1], f[3], f[5]}, i, j))
+            expected[std::size_t(j) * w + std::size_t(i)] = t + 1;
+        }
+      }
+    }
+    for (int threads : {1, 2, 3}) {
+      auto fb = r3::Framebuffer::create(w, h).value();
+      fb.clear_color({0, 0, 0, 0});
+      r3::RenderState s;
+      s.set_viewport_to(w, h);
+      s.shade_model = r3::ShadeModel::flat;
+      s.scissor = {scissor, sx, sy, sw, sh};
+      r3::VertexArrays a;
+      a.count = std::size_t(3 * n);
+      a.positions = {pos.data(), 2, 0};
+      a.colors8 = {col.data(), 4, 0};
+      r3::Renderer renderer(threads);
+      ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, a.count, {}}).ok());
+      std::size_t drawn = 0;
+      for (int j = 0; j < h; ++j) {
+        for (int i = 0; i < w; ++i) {
+          const Rgba8 p = fb.color().at(i, j);
+          const int got = p.a == 0 ? 0 : p.r + 256 * p.g;
+          const int want = expected[std::size_t(j) * w + std::size_t(i)];
+          drawn += want != 0;
+          ASSERT_EQ(got, want) << threads << " threads, pixel " << i << "," << j;
+        }
+      }
+      EXPECT_GT(drawn, std::size_t(sw) * std::size_t(sh) / 3);  // the triangles cover much
+    }
+  }
+}
+
 TEST(Renderer, IndexedDrawTransformsSharedVerticesOnce) {
   // A grid of (n + 1)^2 vertices and 2 n^2 triangles.
   const int n = 50;
