@@ -3,6 +3,10 @@
 #include <cmath>
 #include <cstring>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include "render3d/coverage_p.hpp"
 #include "render3d/raster3d_p.hpp"
 #include "render3d/raster3d_spans_p.hpp"
@@ -115,8 +119,37 @@ using V8i = std::int32_t __attribute__((vector_size(32)));
 using V16i = std::int32_t __attribute__((vector_size(64)));
 
 #if defined(__x86_64__) && defined(__GNUC__)
+// AVX-512 stores only the covered lanes, under a mask: masked stores cost what plain ones
+// do here, and a row whose group holds no covered pixel is neither read nor written.
 [[gnu::target("avx512f")]] std::uint64_t fill_small_avx512(const SmallFill& job) {
-  return fill_small_body<V16i, 16>(job);
+  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  __m512i f[3], step[3], down[3];
+  for (int k = 0; k < 3; ++k) {
+    f[k] = _mm512_add_epi32(_mm512_set1_epi32(job.f[k]),
+                            _mm512_mullo_epi32(_mm512_set1_epi32(job.a[k]), lane));
+    step[k] = _mm512_set1_epi32(16 * job.a[k]);
+    down[k] = _mm512_set1_epi32(job.b[k]);
+  }
+  const __m512i color = _mm512_set1_epi32(std::int32_t(job.color));
+  const int rows = job.rows, groups = job.groups;
+  const std::size_t stride = job.stride;
+  std::uint32_t* row = job.row;
+  std::uint64_t written = 0;
+  for (int j = 0; j < rows; ++j, row += stride) {
+    __m512i g0 = f[0], g1 = f[1], g2 = f[2];
+    for (int g = 0; g < groups; ++g) {
+      const __m512i any = _mm512_or_si512(_mm512_or_si512(g0, g1), g2);
+      const __mmask16 inside = _mm512_cmpge_epi32_mask(any, _mm512_setzero_si512());
+      _mm512_mask_storeu_epi32(row + 16 * g, inside, color);
+      written += std::uint64_t(std::popcount(unsigned(inside)));
+      g0 = _mm512_add_epi32(g0, step[0]);
+      g1 = _mm512_add_epi32(g1, step[1]);
+      g2 = _mm512_add_epi32(g2, step[2]);
+    }
+    for (int k = 0; k < 3; ++k)
+      f[k] = _mm512_add_epi32(f[k], down[k]);
+  }
+  return written;
 }
 [[gnu::target("avx2")]] std::uint64_t fill_small_avx2(const SmallFill& job) {
   return fill_small_body<V8i, 8>(job);

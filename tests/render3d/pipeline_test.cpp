@@ -185,7 +185,10 @@ TEST(TriangleCoverage, EverySmallFillKernelWritesTheSamePixels) {
     std::vector<std::vector<std::uint32_t>> images;
     std::vector<std::uint64_t> counts;
     for (const d::SmallFiller& kernel : kernels) {
-      std::vector<std::uint32_t> image(64 * 64, 0);
+      // A background of distinct words: pixels outside the triangle must keep theirs.
+      std::vector<std::uint32_t> image(64 * 64);
+      for (std::size_t k = 0; k < image.size(); ++k)
+        image[k] = std::uint32_t(k) * 2654435761u | 1;
       d::SmallFill job{};
       for (int k = 0; k < 3; ++k) {
         job.f[k] = std::int32_t(e.c[k]);  // pixel (0, 0)
@@ -205,7 +208,9 @@ TEST(TriangleCoverage, EverySmallFillKernelWritesTheSamePixels) {
       for (int i = 0; i < 64; ++i) {
         const bool inside = reference_inside(x, y, i, j);
         want += inside;
-        ASSERT_EQ(images[0][std::size_t(j * 64 + i)] != 0, inside) << t;
+        const std::size_t at = std::size_t(j * 64 + i);
+        const std::uint32_t background = std::uint32_t(at) * 2654435761u | 1;
+        ASSERT_EQ(images[0][at], inside ? 0xffffffffu : background) << t;
       }
     }
     for (std::size_t k = 0; k < kernels.size(); ++k) {
