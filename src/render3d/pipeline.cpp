@@ -866,10 +866,11 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
   const int varyings = fragment.shade == ShadeModel::flat ? 0 : layout.varyings;
   if (!fragment.general) {
     for (int k = 1; k + 1 < count; ++k) {
-      const WindowVertex* tv[3] = {wp[0], wp[k], wp[k + 1]};
-      const float* tvar[3] = {vp[0], vp[k], vp[k + 1]};
       st.triangles_rasterized +=
-          detail::setup_triangle(fragment, grid, tv, tvar, varyings, back, flat, chunk) ? 1 : 0;
+          detail::setup_triangle(fragment, grid, *wp[0], *wp[k], *wp[k + 1], vp[0], vp[k],
+                                 vp[k + 1], varyings, back, flat, chunk)
+              ? 1
+              : 0;
     }
     return;
   }
@@ -883,18 +884,17 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
     return;
   }
   for (int k = 1; k + 1 < count; ++k) {
-    const WindowVertex* tv[3] = {wp[0], wp[k], wp[k + 1]};
-    const float* tvar[3] = {vp[0], vp[k], vp[k + 1]};
     float fog[3] = {0, 0, 0};
     if (layout.fog >= 0) {
       fog[0] = sc.records[0][layout.fog];
       fog[1] = sc.records[std::size_t(k)][layout.fog];
       fog[2] = sc.records[std::size_t(k) + 1][layout.fog];
     }
-    st.triangles_rasterized += detail::setup_triangle(fragment, grid, tv, tvar, varyings, back,
-                                                      flat, chunk, layout.fog >= 0 ? fog : nullptr)
-                                   ? 1
-                                   : 0;
+    st.triangles_rasterized +=
+        detail::setup_triangle(fragment, grid, *wp[0], *wp[k], *wp[k + 1], vp[0], vp[k], vp[k + 1],
+                               varyings, back, flat, chunk, layout.fog >= 0 ? fog : nullptr)
+            ? 1
+            : 0;
   }
 }
 

@@ -607,18 +607,15 @@ std::uint64_t raster_point_general(const FragmentState& s, const PointRecord& p,
 }
 }  // namespace
 
-bool setup_triangle(const FragmentState& state, const TileGrid& grid,
-                    const WindowVertex* const (&vertices)[3], const float* const (&varyings)[3],
-                    int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk,
+bool setup_triangle(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
+                    const WindowVertex& b, const WindowVertex& c, const float* va, const float* vb,
+                    const float* vc, int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk,
                     const float* fog) {
-  const WindowVertex& a = *vertices[0];
-  const WindowVertex& b = *vertices[1];
-  const WindowVertex& c = *vertices[2];
   const std::int64_t area2 = (std::int64_t(b.x) - a.x) * (std::int64_t(c.y) - a.y) -
                              (std::int64_t(c.x) - a.x) * (std::int64_t(b.y) - a.y);
   if (area2 == 0) return false;
   const WindowVertex* v[3] = {&a, &b, &c};
-  const float* var[3] = {varyings[0], varyings[1], varyings[2]};
+  const float* var[3] = {va, vb, vc};
   if (area2 < 0) {
     std::swap(v[1], v[2]);
     std::swap(var[1], var[2]);

@@ -166,10 +166,13 @@ inline int tile_owner(const TileGrid& grid, int tile, int threads) {
 // Setup: fills a record (colours resolved for the primitive's facing by the caller) and
 // bins it into the tiles its box touches. `varyings` values per vertex: smooth shading
 // interpolates `count` of them. flat: colour already resolved in `flat`.
-// setup_triangle returns whether anything of the triangle can reach a pixel.
-bool setup_triangle(const FragmentState& state, const TileGrid& grid,
-                    const WindowVertex* const (&vertices)[3], const float* const (&varyings)[3],
-                    int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk,
+// setup_triangle returns whether anything of the triangle can reach a pixel. Its corners
+// come one argument each, not in arrays: a caller's array of pointers, stored a pointer at a
+// time, read back two at a time with one vector load stalls on the failed store forwarding
+// (W3 at one thread: 10% of its time).
+bool setup_triangle(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
+                    const WindowVertex& b, const WindowVertex& c, const float* va, const float* vb,
+                    const float* vc, int varying_count, bool back_facing, Rgba8 flat, Chunk& chunk,
                     const float* fog = nullptr);
 // General path extras: the fog values at the ends and the line stipple counter at a.
 struct LineExtras {
