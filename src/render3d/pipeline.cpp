@@ -1071,6 +1071,7 @@ void reset_chunk(detail::Chunk& chunk) {
   chunk.triangles.clear();
   chunk.lines.clear();
   chunk.points.clear();
+  chunk.fragments.clear();
   chunk.pool.clear();
 }
 

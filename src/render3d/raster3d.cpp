@@ -368,6 +368,19 @@ std::uint64_t raster_line(const FragmentState& s, const Chunk& chunk, const Line
   return written;
 }
 
+std::uint64_t raster_fragment(const FragmentState& s, const FragmentRecord& f, PixelRect clip) {
+  if (!clip.contains(f.x, f.y)) return 0;
+  Image& image = s.target->color();
+  const std::size_t at = std::size_t(f.y) * std::size_t(image.width()) + f.x;
+  if (s.depth_test) {
+    std::uint32_t& depth = s.target->depth().data()[at];
+    if (!compare(s.depth_func, f.depth, depth)) return 0;
+    if (s.depth_write) depth = f.depth;
+  }
+  image.pixels()[at] = f.color;
+  return 1;
+}
+
 std::uint64_t raster_point(const FragmentState& s, const PointRecord& p, PixelRect clip) {
   Image& image = s.target->color();
   std::uint32_t* depth = s.target->depth().data();
@@ -724,16 +737,18 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
     for (int k = 0; k < tiny_count; ++k) {
       const float fx = float(tiny[k][0]) + 0.5f - t.ox;
       const float fy = float(tiny[k][1]) + 0.5f - t.oy;
-      PointRecord p;
-      p.square = {tiny[k][0], tiny[k][1], tiny[k][0], tiny[k][1]};
-      p.z = t.z0 + t.dzdx * fx + t.dzdy * fy;
-      p.color =
+      FragmentRecord f;
+      f.x = std::uint16_t(tiny[k][0]);
+      f.y = std::uint16_t(tiny[k][1]);
+      if (state.depth_test) f.depth = depth_value(t.z0 + t.dzdx * fx + t.dzdy * fy);
+      f.color =
           state.shade == ShadeModel::flat
               ? t.flat
               : shade_fragment(state, planes, t.plane_count, t.perspective, t.back_facing, fx, fy);
-      const std::uint32_t point = std::uint32_t(chunk.points.size());
-      chunk.points.push_back(p);
-      bin(grid, p.square, kPointRecord << 30 | point, chunk);
+      const std::uint32_t index = std::uint32_t(chunk.fragments.size());
+      chunk.fragments.push_back(f);
+      bin(grid, {tiny[k][0], tiny[k][1], tiny[k][0], tiny[k][1]}, kFragmentRecord << 30 | index,
+          chunk);
     }
     chunk.pool.resize(t.planes);  // the planes served their purpose
     return true;
@@ -863,7 +878,7 @@ std::uint64_t raster_entries(const FragmentState& state, const Chunk& chunk,
         case kLineRecord:
           written += raster_line_general(state, chunk, chunk.lines[index], clip);
           break;
-        default:
+        default:  // points (setup makes fragment records on the plain path only)
           written += raster_point_general(state, chunk.points[index], clip);
           break;
       }
@@ -876,8 +891,11 @@ std::uint64_t raster_entries(const FragmentState& state, const Chunk& chunk,
       case kLineRecord:
         written += raster_line(state, chunk, chunk.lines[index], clip);
         break;
-      default:
+      case kPointRecord:
         written += raster_point(state, chunk.points[index], clip);
+        break;
+      default:
+        written += raster_fragment(state, chunk.fragments[index], clip);
         break;
     }
   }

@@ -119,12 +119,23 @@ struct PointRecord {
   float cx = 0, cy = 0, radius = 0;  // smooth points: the disc
 };
 
+// One fragment finished at setup (a triangle whose box holds at most four pixels): its
+// pixel, its depth already in the depth buffer's units, its colour. A quarter of a
+// PointRecord's size: a finely tessellated mesh makes one per pixel it covers.
+struct FragmentRecord {
+  std::uint16_t x = 0, y = 0;  // framebuffers are at most 16,384 pixels a side
+  std::uint32_t depth = 0;
+  Rgba8 color;
+};
+static_assert(sizeof(FragmentRecord) == 12);
+
 // Records of one chunk of primitives and, per tile, the records touching it in order.
 // Chunks are set up by different workers: aligned so they share no cache line.
 struct alignas(64) Chunk {
   std::vector<TriangleRecord> triangles;
   std::vector<LineRecord> lines;
   std::vector<PointRecord> points;
+  std::vector<FragmentRecord> fragments;  // plain path only
   std::vector<float> pool;
   std::vector<std::vector<std::uint32_t>> bins;  // entry = kind << 30 | index
   std::vector<std::uint32_t> touched;            // tiles with a non-empty bin
@@ -134,7 +145,12 @@ struct alignas(64) Chunk {
   bool in_order = false;
 };
 
-enum RecordKind : std::uint32_t { kTriangleRecord = 0, kLineRecord = 1, kPointRecord = 2 };
+enum RecordKind : std::uint32_t {
+  kTriangleRecord = 0,
+  kLineRecord = 1,
+  kPointRecord = 2,
+  kFragmentRecord = 3
+};
 
 struct TileGrid {
   int columns = 0, rows = 0;

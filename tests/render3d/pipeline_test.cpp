@@ -850,6 +850,63 @@ TEST(Renderer, SmallFlatTrianglesLandInOrderAsTheExactCoverageSays) {
   }
 }
 
+TEST(Renderer, TrianglesFinishedAtSetupEqualTheTileRasterizer) {
+  // A triangle whose box holds at most four pixels is finished at setup: its covered
+  // pixels become fragment records with depth and colour already computed. An alpha test
+  // that always passes sends the same triangles through the general tile rasterizer
+  // instead; colour and depth must agree bit for bit, under perspective, smooth and flat.
+  const int w = 157, h = 101;
+  Rng rng{91};
+  const int n = 20000;
+  std::vector<float> pos, col;
+  for (int t = 0; t < n; ++t) {
+    const double cx = rng.uniform(-1, 1), cy = rng.uniform(-1, 1), cz = rng.uniform(-0.9, 0.9);
+    const double size = t % 10 == 0 ? 0.2 : rng.uniform(0.005, 0.03);  // most a pixel or two
+    for (int k = 0; k < 3; ++k) {
+      const double cw = rng.uniform(1, 3);  // a different w per vertex: perspective planes
+      pos.insert(pos.end(), {float((cx + rng.uniform(-size, size)) * cw),
+                             float((cy + rng.uniform(-size, size)) * cw),
+                             float((cz + rng.uniform(-0.05, 0.05)) * cw), float(cw)});
+      col.insert(col.end(), {float(rng.unit()), float(rng.unit()), float(rng.unit()), 1});
+    }
+  }
+  std::uint64_t finished_pixels = 0;
+  for (const r3::ShadeModel shade : {r3::ShadeModel::smooth, r3::ShadeModel::flat}) {
+    for (int threads : {1, 2}) {
+      std::vector<r3::Framebuffer> results;
+      for (const bool general : {false, true}) {
+        auto fb = r3::Framebuffer::create(w, h).value();
+        fb.clear_color({0, 0, 0, 0});
+        fb.clear_depth(1.0);
+        r3::RenderState s;
+        s.set_viewport_to(w, h);
+        s.depth_test = true;
+        s.shade_model = shade;
+        s.alpha_test = general;
+        s.alpha_func = r3::CompareFunc::gequal;  // alpha >= 0: every fragment passes
+        r3::VertexArrays a;
+        a.count = std::size_t(3 * n);
+        a.positions = {pos.data(), 4, 0};
+        a.colors = {col.data(), 4, 0};
+        r3::Renderer renderer(threads);
+        ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, a.count, {}}).ok());
+        results.push_back(std::move(fb));
+      }
+      for (int j = 0; j < h; ++j) {
+        for (int i = 0; i < w; ++i) {
+          const Rgba8 p = results[0].color().at(i, j), q = results[1].color().at(i, j);
+          ASSERT_TRUE(p.r == q.r && p.g == q.g && p.b == q.b && p.a == q.a)
+              << "pixel " << i << "," << j << " threads " << threads;
+          ASSERT_EQ(results[0].depth_at(i, j), results[1].depth_at(i, j))
+              << "pixel " << i << "," << j << " threads " << threads;
+          finished_pixels += p.a != 0;
+        }
+      }
+    }
+  }
+  EXPECT_GT(finished_pixels, std::uint64_t(4 * w * h / 2));  // the triangles cover much
+}
+
 TEST(Renderer, IndexedDrawTransformsSharedVerticesOnce) {
   // A grid of (n + 1)^2 vertices and 2 n^2 triangles.
   const int n = 50;
