@@ -659,15 +659,21 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
   std::int64_t tiny[4][2];
   int tiny_count = -1;
   if (!state.general && (t.box.xmax - t.box.xmin + 1) * (t.box.ymax - t.box.ymin + 1) <= 4) {
+    // Each of the (at most four) centres in the box, in rows from the bottom: written to
+    // the next slot whether inside or not, the slot kept only when inside, so that which
+    // centres are inside (unpredictable on a fine mesh) costs no branch.
     tiny_count = 0;
-    edge_spans(triangle_edges(t.x, t.y), t.box.ymin, t.box.ymax, t.box.xmin, t.box.xmax,
-               [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
-                 for (std::int64_t i = i0; i <= i1 && tiny_count < 4; ++i) {
-                   tiny[tiny_count][0] = i;
-                   tiny[tiny_count][1] = j;
-                   ++tiny_count;
-                 }
-               });
+    const TriangleEdges e = triangle_edges(t.x, t.y);
+    for (std::int64_t j = t.box.ymin; j <= t.box.ymax; ++j) {
+      for (std::int64_t i = t.box.xmin; i <= t.box.xmax; ++i) {
+        const std::int64_t f0 = e.a[0] * i + e.b[0] * j + e.c[0];
+        const std::int64_t f1 = e.a[1] * i + e.b[1] * j + e.c[1];
+        const std::int64_t f2 = e.a[2] * i + e.b[2] * j + e.c[2];
+        tiny[tiny_count][0] = i;
+        tiny[tiny_count][1] = j;
+        tiny_count += (f0 | f1 | f2) >= 0 ? 1 : 0;
+      }
+    }
     if (tiny_count == 0) return false;
   }
   t.back_facing = back_facing;
@@ -704,11 +710,16 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
     }
   }
   t.planes = std::uint32_t(chunk.pool.size());
+  // A triangle finished here needs its planes only until its fragments are shaded.
+  float tiny_planes[3 * 17];
   if (state.shade != ShadeModel::flat && varying_count > 0) {
     t.perspective = !(v[0]->inv_w == v[1]->inv_w && v[1]->inv_w == v[2]->inv_w);
     t.plane_count = std::uint8_t(varying_count + (t.perspective ? 1 : 0));
-    chunk.pool.resize(chunk.pool.size() + 3 * std::size_t(t.plane_count));
-    float* out = chunk.pool.data() + t.planes;
+    float* out = tiny_planes;
+    if (tiny_count < 0) {
+      chunk.pool.resize(chunk.pool.size() + 3 * std::size_t(t.plane_count));
+      out = chunk.pool.data() + t.planes;
+    }
     if (t.perspective) {
       plane.fit(v[0]->inv_w, v[1]->inv_w, v[2]->inv_w, out);
       out += 3;
@@ -733,7 +744,7 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
               out + 3);
   }
   if (tiny_count > 0) {
-    const float* planes = chunk.pool.data() + t.planes;
+    const float* planes = tiny_planes;
     for (int k = 0; k < tiny_count; ++k) {
       const float fx = float(tiny[k][0]) + 0.5f - t.ox;
       const float fy = float(tiny[k][1]) + 0.5f - t.oy;
@@ -750,7 +761,6 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
       bin(grid, {tiny[k][0], tiny[k][1], tiny[k][0], tiny[k][1]}, kFragmentRecord << 30 | index,
           chunk);
     }
-    chunk.pool.resize(t.planes);  // the planes served their purpose
     return true;
   }
   const std::uint32_t index = std::uint32_t(chunk.triangles.size());
