@@ -173,10 +173,14 @@ std::vector<SmallFiller> small_fillers() {
 
 namespace {
 
+// Room for the attributes a fragment interpolates (Phong's are the most: colour, eye
+// position and normal, ten values).
+constexpr int kMaxVaryings = 16;
+
 // The attributes at (fx, fy) from their planes (divided by w, with the plane of 1/w
 // first, when perspective): n planes give n values, or n - 1 with perspective.
 inline void interpolate_planes(const float* planes, int n, bool perspective, float fx, float fy,
-                               float (&values)[16]) {
+                               float (&values)[kMaxVaryings]) {
   int first = 0;
   float scale = 1;
   if (perspective) {
@@ -194,7 +198,7 @@ inline void interpolate_planes(const float* planes, int n, bool perspective, flo
 // The one evaluation both the tile rasterizer and setup's one-pixel path use.
 inline Rgba8 shade_fragment(const FragmentState& s, const float* planes, int n, bool perspective,
                             bool back_facing, float fx, float fy) {
-  float values[16];
+  float values[kMaxVaryings];
   interpolate_planes(planes, n, perspective, fx, fy, values);
   if (s.shade == ShadeModel::phong) return lit_fragment(s, values, back_facing);
   if (s.secondary) {
@@ -405,7 +409,7 @@ std::uint64_t raster_point(const FragmentState& s, const PointRecord& p, PixelRe
 // Float colour of a smooth or Phong fragment (the general path's shade_fragment).
 inline void shade_values(const FragmentState& s, const float* planes, int n, bool perspective,
                          bool back_facing, float fx, float fy, float (&out)[4]) {
-  float values[16];
+  float values[kMaxVaryings];
   interpolate_planes(planes, n, perspective, fx, fy, values);
   if (s.shade == ShadeModel::phong) {
     const Rgba8 c = lit_fragment(s, values, back_facing);
@@ -711,7 +715,7 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
   }
   t.planes = std::uint32_t(chunk.pool.size());
   // A triangle finished here needs its planes only until its fragments are shaded.
-  float tiny_planes[3 * 17];
+  float tiny_planes[3 * (kMaxVaryings + 1)];  // and the plane of 1/w
   if (state.shade != ShadeModel::flat && varying_count > 0) {
     t.perspective = !(v[0]->inv_w == v[1]->inv_w && v[1]->inv_w == v[2]->inv_w);
     t.plane_count = std::uint8_t(varying_count + (t.perspective ? 1 : 0));
