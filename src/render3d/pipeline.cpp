@@ -799,9 +799,30 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
     sc.vp.resize(std::size_t(capacity));
   }
   const WindowVertex** wp = capacity > kLocal ? sc.wp.data() : local_wp;
+  // Drawn by bands: the band of the first row the polygon's vertices span inside the bounds
+  // counts it when culled, and a band that none of those rows meets leaves it at once (a
+  // clipped polygon goes on in every band and band 0 counts it).
+  bool counts_culled = chunk.band == 0;
   if (any == 0) {
     for (int k = 0; k < n; ++k)
       wp[k] = &window[ids[k]];
+    if (chunk.bands > 1) {
+      std::int32_t y0 = wp[0]->y, y1 = wp[0]->y;
+      for (int k = 1; k < n; ++k) {
+        y0 = std::min(y0, wp[k]->y);
+        y1 = std::max(y1, wp[k]->y);
+      }
+      const std::int64_t row0 =
+          std::max(fragment.bounds.ymin, std::int64_t(y0 >> detail::kSubpixelBits));
+      const std::int64_t row1 =
+          std::min(fragment.bounds.ymax, std::int64_t(y1 >> detail::kSubpixelBits));
+      if (row0 <= row1) {
+        if (!detail::band_meets(chunk, row0, row1)) return;
+        counts_culled = detail::band_holds(chunk, row0);
+      } else if (chunk.band != 0) {
+        return;
+      }
+    }
   } else {
     ++st.clipped;
     sc.polygon.resize(std::size_t(n) * std::size_t(stride));
@@ -843,14 +864,14 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
     }
   }
   if (area2 == 0) {
-    ++st.culled;
+    st.culled += counts_culled ? 1 : 0;
     return;
   }
   const bool ccw = area2 > 0;
   const bool front = ccw == (s.front_face == FrontFace::ccw);
   if (s.cull && (s.cull_faces == Faces::front_and_back || (s.cull_faces == Faces::back && !front) ||
                  (s.cull_faces == Faces::front && front))) {
-    ++st.culled;
+    st.culled += counts_culled ? 1 : 0;
     return;
   }
   const bool back = !front;
@@ -1297,10 +1318,124 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
     const std::size_t step = arrays.edge_flag_stride == 0 ? 1 : arrays.edge_flag_stride;
     return edge_flags[std::size_t(v) * step] != 0 ? 1 : 0;
   };
+  // Assembles primitives [p0, p1) and sets them up into `chunk`.
+  auto assemble = [&](std::size_t p0, std::size_t p1, Chunk& chunk, Impl::Scratch& sc,
+                      DrawStats& st) {
+    std::uint32_t ids[4];
+    std::uint8_t flags[4];
+    for (std::size_t p = p0; p < p1; ++p) {
+      switch (call.mode) {
+        case Primitive::points:
+          m.point(id(p), chunk, st);
+          break;
+        case Primitive::lines:
+          m.line(id(2 * p), id(2 * p + 1), id(2 * p + 1), chunk, sc, st);
+          break;
+        case Primitive::line_strip:
+          m.line(id(p), id(p + 1), id(p + 1), chunk, sc, st, stipple_start(p));
+          break;
+        case Primitive::line_loop:
+          if (p + 1 < n) {
+            m.line(id(p), id(p + 1), id(p + 1), chunk, sc, st, stipple_start(p));
+          } else {
+            m.line(id(p), id(0), id(0), chunk, sc, st, stipple_start(p));
+          }
+          break;
+        case Primitive::triangles:
+          ids[0] = id(3 * p);
+          ids[1] = id(3 * p + 1);
+          ids[2] = id(3 * p + 2);
+          if (edge_flags != nullptr) {
+            for (int k = 0; k < 3; ++k)
+              flags[k] = edge_flag(ids[k]);
+          }
+          m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st,
+                                edge_flags != nullptr ? flags : nullptr);
+          break;
+        case Primitive::triangle_strip:
+          // Odd triangles swap their first two vertices to keep the strip's orientation.
+          ids[0] = id(p % 2 == 0 ? p : p + 1);
+          ids[1] = id(p % 2 == 0 ? p + 1 : p);
+          ids[2] = id(p + 2);
+          m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st);
+          break;
+        case Primitive::triangle_fan:
+          ids[0] = id(0);
+          ids[1] = id(p + 1);
+          ids[2] = id(p + 2);
+          m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st);
+          break;
+        case Primitive::quads:
+          for (int k = 0; k < 4; ++k) {
+            ids[k] = id(4 * p + std::size_t(k));
+            if (edge_flags != nullptr) flags[k] = edge_flag(ids[k]);
+          }
+          m.triangle_or_polygon(ids, 4, ids[3], chunk, sc, st,
+                                edge_flags != nullptr ? flags : nullptr);
+          break;
+        case Primitive::quad_strip:
+          ids[0] = id(2 * p);
+          ids[1] = id(2 * p + 1);
+          ids[2] = id(2 * p + 3);
+          ids[3] = id(2 * p + 2);
+          m.triangle_or_polygon(ids, 4, ids[2], chunk, sc, st);
+          break;
+        case Primitive::polygon: {
+          std::vector<std::uint32_t> all(n);
+          std::vector<std::uint8_t> all_flags(edge_flags != nullptr ? n : 0);
+          for (std::size_t k = 0; k < n; ++k) {
+            all[k] = id(k);
+            if (edge_flags != nullptr) all_flags[k] = edge_flag(all[k]);
+          }
+          m.triangle_or_polygon(all.data(), int(n), all[0], chunk, sc, st,
+                                edge_flags != nullptr ? all_flags.data() : nullptr);
+          break;
+        }
+      }
+    }
+  };
+  const int threads = m.pool.threads();
+  // Several threads draw an indexed draw (or any other whose vertices are all transformed
+  // above) by bands of rows: each thread assembles and sets up every primitive, keeps what
+  // meets its band and rasterizes it at once, in order. Nothing passes between the threads
+  // but the transformed vertices, read once (measured on a VM whose vCPUs pass a cache line
+  // back and forth in 400 ns: records set up by one thread and rasterized by the other
+  // made each thread's work take twice its one-thread time).
+  if (threads > 1 && threads <= detail::kMaxBands && !chunk_vertices) {
+    m.flush();
+    if (m.chunks.size() < std::size_t(threads)) m.chunks.resize(std::size_t(threads));
+    std::vector<DrawStats> band_stats(static_cast<std::size_t>(threads));
+    m.pool.run_owned(
+        std::size_t(threads), [](std::size_t band) { return int(band); },
+        [&](std::size_t band, int worker) {
+          Chunk& chunk = m.chunks[band];
+          chunk.in_order = true;
+          chunk.bins.resize(1);
+          if (chunk.band != int(band) || chunk.bands != threads) chunk.set_band(int(band), threads);
+          Impl::Scratch& sc = m.scratch[std::size_t(worker)];
+          DrawStats st;
+          for (std::size_t p0 = 0; p0 < primitives; p0 += kChunkPrimitives) {
+            assemble(p0, std::min(primitives, p0 + kChunkPrimitives), chunk, sc, st);
+            st.fragments += detail::raster_in_order(m.fragment, chunk);
+            reset_chunk(chunk);
+          }
+          band_stats[band] = st;
+        });
+    // Every primitive reaches band 0, which counts it and the clipped ones; culled and
+    // rasterized triangles and fragments are each counted by one band.
+    m.stats.primitives += band_stats[0].primitives;
+    m.stats.clipped += band_stats[0].clipped;
+    for (const DrawStats& st : band_stats) {
+      m.stats.culled += st.culled;
+      m.stats.triangles_rasterized += st.triangles_rasterized;
+      m.stats.fragments += st.fragments;
+    }
+    return {};
+  }
   // One thread draws each chunk as soon as it is set up, over the whole framebuffer: no
   // tile order to keep, so no binning and no second visit of a triangle that crosses a
   // tile's edge, and the chunk's records are still in the cache.
-  const bool in_order = m.pool.threads() == 1;
+  const bool in_order = threads == 1;
   if (in_order) m.flush();
   for (std::size_t first_chunk = 0; first_chunk < total_chunks; first_chunk += kBatchChunks) {
     const std::size_t batch = std::min(kBatchChunks, total_chunks - first_chunk);
@@ -1315,6 +1450,7 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
     if (m.chunks.size() < base + batch) m.chunks.resize(base + batch);
     for (std::size_t c = base; c < base + batch; ++c) {
       m.chunks[c].in_order = in_order;
+      if (m.chunks[c].bands != 1) m.chunks[c].set_band(0, 1);
       m.chunks[c].bins.resize(in_order ? 1 : std::size_t(m.grid.count()));
     }
     m.pool.run(batch, [&](std::size_t c, int worker) {
@@ -1324,78 +1460,7 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
       const std::size_t p0 = (first_chunk + c) * kChunkPrimitives;
       const std::size_t p1 = std::min(primitives, p0 + kChunkPrimitives);
       if (chunk_vertices) m.transform_block(call.first + 3 * p0, call.first + 3 * p1, sc);
-      std::uint32_t ids[4];
-      std::uint8_t flags[4];
-      for (std::size_t p = p0; p < p1; ++p) {
-        switch (call.mode) {
-          case Primitive::points:
-            m.point(id(p), chunk, st);
-            break;
-          case Primitive::lines:
-            m.line(id(2 * p), id(2 * p + 1), id(2 * p + 1), chunk, sc, st);
-            break;
-          case Primitive::line_strip:
-            m.line(id(p), id(p + 1), id(p + 1), chunk, sc, st, stipple_start(p));
-            break;
-          case Primitive::line_loop:
-            if (p + 1 < n) {
-              m.line(id(p), id(p + 1), id(p + 1), chunk, sc, st, stipple_start(p));
-            } else {
-              m.line(id(p), id(0), id(0), chunk, sc, st, stipple_start(p));
-            }
-            break;
-          case Primitive::triangles:
-            ids[0] = id(3 * p);
-            ids[1] = id(3 * p + 1);
-            ids[2] = id(3 * p + 2);
-            if (edge_flags != nullptr) {
-              for (int k = 0; k < 3; ++k)
-                flags[k] = edge_flag(ids[k]);
-            }
-            m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st,
-                                  edge_flags != nullptr ? flags : nullptr);
-            break;
-          case Primitive::triangle_strip:
-            // Odd triangles swap their first two vertices to keep the strip's orientation.
-            ids[0] = id(p % 2 == 0 ? p : p + 1);
-            ids[1] = id(p % 2 == 0 ? p + 1 : p);
-            ids[2] = id(p + 2);
-            m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st);
-            break;
-          case Primitive::triangle_fan:
-            ids[0] = id(0);
-            ids[1] = id(p + 1);
-            ids[2] = id(p + 2);
-            m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st);
-            break;
-          case Primitive::quads:
-            for (int k = 0; k < 4; ++k) {
-              ids[k] = id(4 * p + std::size_t(k));
-              if (edge_flags != nullptr) flags[k] = edge_flag(ids[k]);
-            }
-            m.triangle_or_polygon(ids, 4, ids[3], chunk, sc, st,
-                                  edge_flags != nullptr ? flags : nullptr);
-            break;
-          case Primitive::quad_strip:
-            ids[0] = id(2 * p);
-            ids[1] = id(2 * p + 1);
-            ids[2] = id(2 * p + 3);
-            ids[3] = id(2 * p + 2);
-            m.triangle_or_polygon(ids, 4, ids[2], chunk, sc, st);
-            break;
-          case Primitive::polygon: {
-            std::vector<std::uint32_t> all(n);
-            std::vector<std::uint8_t> all_flags(edge_flags != nullptr ? n : 0);
-            for (std::size_t k = 0; k < n; ++k) {
-              all[k] = id(k);
-              if (edge_flags != nullptr) all_flags[k] = edge_flag(all[k]);
-            }
-            m.triangle_or_polygon(all.data(), int(n), all[0], chunk, sc, st,
-                                  edge_flags != nullptr ? all_flags.data() : nullptr);
-            break;
-          }
-        }
-      }
+      assemble(p0, p1, chunk, sc, st);
       if (in_order) {
         st.fragments = detail::raster_in_order(m.fragment, chunk);
         reset_chunk(chunk);

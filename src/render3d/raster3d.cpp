@@ -2,6 +2,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #if defined(__x86_64__)
 #include <immintrin.h>
@@ -656,6 +657,10 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
     t.box = intersect(touched, state.bounds);
   }
   if (t.box.empty()) return false;
+  // Drawn by bands: a triangle outside this chunk's band is another thread's, and the band
+  // of its first row counts it.
+  if (!band_meets(chunk, t.box.ymin, t.box.ymax)) return false;
+  const bool counted = band_holds(chunk, t.box.ymin);
   // Most triangles of a finely tessellated mesh are about a pixel big: one whose box holds
   // at most four pixels is finished here. Those of its pixels whose centres are inside
   // (often none) become one-pixel fragments carrying depth and colour, computed from the
@@ -692,7 +697,7 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
     const std::uint32_t index = std::uint32_t(chunk.triangles.size());
     chunk.triangles.push_back(t);
     bin(grid, t.box, kTriangleRecord << 30 | index, chunk);
-    return true;
+    return counted;
   }
   PlaneSetup plane;
   plane.x1 = float(t.x[1] - t.x[0]) * kToPixels;
@@ -750,6 +755,7 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
   if (tiny_count > 0) {
     const float* planes = tiny_planes;
     for (int k = 0; k < tiny_count; ++k) {
+      if (!band_holds(chunk, tiny[k][1])) continue;
       const float fx = float(tiny[k][0]) + 0.5f - t.ox;
       const float fy = float(tiny[k][1]) + 0.5f - t.oy;
       FragmentRecord f;
@@ -765,12 +771,12 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
       bin(grid, {tiny[k][0], tiny[k][1], tiny[k][0], tiny[k][1]}, kFragmentRecord << 30 | index,
           chunk);
     }
-    return true;
+    return counted;
   }
   const std::uint32_t index = std::uint32_t(chunk.triangles.size());
   chunk.triangles.push_back(t);
   bin(grid, t.box, kTriangleRecord << 30 | index, chunk);
-  return true;
+  return counted;
 }
 
 void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVertex& a,
@@ -830,7 +836,7 @@ void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVe
                 floor_div(std::max(a.x, b.x), kSubpixelOne) + grow,
                 floor_div(std::max(a.y, b.y), kSubpixelOne) + grow};
   l.box = intersect(box, state.bounds);
-  if (l.box.empty()) return;
+  if (l.box.empty() || !band_meets(chunk, l.box.ymin, l.box.ymax)) return;
   l.attributes = std::uint32_t(chunk.pool.size());
   if (!l.flat_shaded) {
     l.count = std::uint8_t(varying_count);
@@ -868,7 +874,7 @@ void setup_point(const FragmentState& state, const TileGrid& grid, float x, floa
         std::int64_t(std::floor(x + p.radius)), std::int64_t(std::floor(y + p.radius))};
     p.square = intersect(box, state.bounds);
   }
-  if (p.square.empty()) return;
+  if (p.square.empty() || !band_meets(chunk, p.square.ymin, p.square.ymax)) return;
   p.fog = fog;
   p.z = z;
   p.color = color;
@@ -879,41 +885,52 @@ void setup_point(const FragmentState& state, const TileGrid& grid, float x, floa
 
 namespace {
 
+inline std::uint64_t raster_entry(const FragmentState& state, const Chunk& chunk,
+                                  std::uint32_t entry, PixelRect clip) {
+  const std::uint32_t index = entry & ((1u << 30) - 1);
+  if (state.general) {
+    switch (entry >> 30) {
+      case kTriangleRecord:
+        return raster_triangle_general(state, chunk, chunk.triangles[index], clip);
+      case kLineRecord:
+        return raster_line_general(state, chunk, chunk.lines[index], clip);
+      default:  // points (setup makes fragment records on the plain path only)
+        return raster_point_general(state, chunk.points[index], clip);
+    }
+  }
+  switch (entry >> 30) {
+    case kTriangleRecord:
+      return raster_triangle(state, chunk, chunk.triangles[index], clip);
+    case kLineRecord:
+      return raster_line(state, chunk, chunk.lines[index], clip);
+    case kPointRecord:
+      return raster_point(state, chunk.points[index], clip);
+    default:
+      return raster_fragment(state, chunk.fragments[index], clip);
+  }
+}
+
 std::uint64_t raster_entries(const FragmentState& state, const Chunk& chunk,
                              const std::vector<std::uint32_t>& entries, PixelRect clip) {
   std::uint64_t written = 0;
-  for (std::uint32_t entry : entries) {
-    const std::uint32_t index = entry & ((1u << 30) - 1);
-    if (state.general) {
-      switch (entry >> 30) {
-        case kTriangleRecord:
-          written += raster_triangle_general(state, chunk, chunk.triangles[index], clip);
-          break;
-        case kLineRecord:
-          written += raster_line_general(state, chunk, chunk.lines[index], clip);
-          break;
-        default:  // points (setup makes fragment records on the plain path only)
-          written += raster_point_general(state, chunk.points[index], clip);
-          break;
-      }
-      continue;
-    }
-    switch (entry >> 30) {
-      case kTriangleRecord:
-        written += raster_triangle(state, chunk, chunk.triangles[index], clip);
-        break;
-      case kLineRecord:
-        written += raster_line(state, chunk, chunk.lines[index], clip);
-        break;
-      case kPointRecord:
-        written += raster_point(state, chunk.points[index], clip);
-        break;
-      default:
-        written += raster_fragment(state, chunk.fragments[index], clip);
-        break;
-    }
-  }
+  for (std::uint32_t entry : entries)
+    written += raster_entry(state, chunk, entry, clip);
   return written;
+}
+
+// The rows a record's pixels lie in.
+std::pair<std::int64_t, std::int64_t> entry_rows(const Chunk& chunk, std::uint32_t entry) {
+  const std::uint32_t index = entry & ((1u << 30) - 1);
+  switch (entry >> 30) {
+    case kTriangleRecord:
+      return {chunk.triangles[index].box.ymin, chunk.triangles[index].box.ymax};
+    case kLineRecord:
+      return {chunk.lines[index].box.ymin, chunk.lines[index].box.ymax};
+    case kPointRecord:
+      return {chunk.points[index].square.ymin, chunk.points[index].square.ymax};
+    default:
+      return {chunk.fragments[index].y, chunk.fragments[index].y};
+  }
 }
 
 }  // namespace
@@ -925,7 +942,24 @@ std::uint64_t raster_tile(const FragmentState& state, const TileGrid& grid, cons
 }
 
 std::uint64_t raster_in_order(const FragmentState& state, const Chunk& chunk) {
-  return raster_entries(state, chunk, chunk.bins[0], state.bounds);
+  if (chunk.bands == 1) return raster_entries(state, chunk, chunk.bins[0], state.bounds);
+  // Each record inside each tile row of the band it meets (most meet one: setup keeps
+  // only those that meet the band, and fragment records only in it).
+  std::uint64_t written = 0;
+  const int step = chunk.bands * kTileSize;
+  for (std::uint32_t entry : chunk.bins[0]) {
+    const auto [y0, y1] = entry_rows(chunk, entry);
+    std::int64_t top = (y0 >> 6) * kTileSize;
+    while (chunk.band_of_row[std::size_t(top >> 6)] != chunk.band)
+      top += kTileSize;
+    for (; top <= y1; top += step) {
+      PixelRect clip = state.bounds;
+      clip.ymin = std::max(clip.ymin, top);
+      clip.ymax = std::min(clip.ymax, top + kTileSize - 1);
+      written += raster_entry(state, chunk, entry, clip);
+    }
+  }
+  return written;
 }
 
 }  // namespace rastrum::render3d::detail

@@ -27,6 +27,9 @@ inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int32_t kSubpixelOne = 1 << kSubpixelBits;
 inline constexpr std::int32_t kSubpixelHalf = kSubpixelOne / 2;
 inline constexpr int kTileSize = 64;
+inline constexpr int kMaxTileRows = (kMaxImageSide + kTileSize - 1) / kTileSize;
+// Drawing by bands, at most this many threads (each band sets up every primitive).
+inline constexpr int kMaxBands = 4;
 
 // Per-draw state the fragment stage reads.
 struct FragmentState {
@@ -140,10 +143,37 @@ struct alignas(64) Chunk {
   std::vector<std::vector<std::uint32_t>> bins;  // entry = kind << 30 | index
   std::vector<std::uint32_t> touched;            // tiles with a non-empty bin
   std::uint64_t rasterized = 0;
-  // One thread: every record goes to bins[0] in order, to be rasterized over the whole
-  // framebuffer by raster_in_order instead of tile by tile.
+  // Drawn in order: every record goes to bins[0] in order, to be rasterized by
+  // raster_in_order instead of tile by tile. With several threads each draws every
+  // primitive into its own chunk, keeping only the pixels of its band: the rows of the tile
+  // rows r with r % bands == band.
   bool in_order = false;
+  int band = 0, bands = 1;
+  std::array<std::uint8_t, kMaxTileRows> band_of_row{};  // tile row -> its band (no divisions)
+  void set_band(int b, int count) {
+    band = b;
+    bands = count;
+    for (int r = 0; r < kMaxTileRows; ++r)
+      band_of_row[std::size_t(r)] = std::uint8_t(r % count);
+  }
 };
+
+// Whether the band of `chunk` holds a pixel of the rows y0..y1 (inside the framebuffer).
+inline bool band_meets(const Chunk& chunk, std::int64_t y0, std::int64_t y1) {
+  if (chunk.bands == 1) return true;
+  const int r0 = int(y0 >> 6), r1 = int(y1 >> 6);
+  if (r1 - r0 >= chunk.bands - 1) return true;
+  for (int r = r0; r <= r1; ++r) {
+    if (chunk.band_of_row[std::size_t(r)] == chunk.band) return true;
+  }
+  return false;
+}
+
+// Whether row y belongs to the band of `chunk`: the band that counts a primitive whose
+// first row is y, so that every primitive is counted once over the bands.
+inline bool band_holds(const Chunk& chunk, std::int64_t y) {
+  return chunk.band_of_row[std::size_t(y >> 6)] == chunk.band;
+}
 
 enum RecordKind : std::uint32_t {
   kTriangleRecord = 0,

@@ -3,6 +3,8 @@
 // blending, stipples, scissored and masked clears, smooth primitives, Phong lighting)
 // must leave the same colour and depth, bit for bit, whatever the thread count and
 // wherever the flushes fall, and state changed after a queued draw must not reach it.
+// Two to four threads draw most draws by bands of rows and more threads by tiles: the same
+// sequences, drawn at once, must also give the same pixels and statistics for 1 to 5.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -31,6 +33,7 @@ struct Op {
   ClearRequest clear;
   Primitive mode = Primitive::triangles;
   std::vector<float> positions, colors, normals;
+  std::vector<std::uint32_t> indices;  // empty: the arrays in order
 };
 
 RenderState random_state(Rng& rng) {
@@ -65,6 +68,32 @@ RenderState random_state(Rng& rng) {
     s.light.front.shininess = 20;
   }
   if (rng.below(5) == 0) s.color_mask = {true, rng.below(2) == 0, true, rng.below(2) == 0};
+  if (rng.below(5) == 0) {
+    s.cull = true;
+    s.cull_faces = rng.below(2) == 0 ? Faces::back : Faces::front;
+  }
+  if (rng.below(8) == 0) s.polygon_mode_back = PolygonMode::line;
+  if (rng.below(10) == 0) s.polygon_mode_front = PolygonMode::point;
+  if (rng.below(8) == 0) {
+    s.polygon_offset.fill = true;
+    s.polygon_offset.factor = 1;
+    s.polygon_offset.units = 2;
+  }
+  if (rng.below(8) == 0) {
+    s.fog.enabled = true;
+    s.fog.mode = FogMode::linear;
+    s.fog.end = 2;
+    s.fog.color = {0.5f, 0.2f, 0.9f, 1};
+  }
+  if (rng.below(8) == 0) {
+    s.line_stipple_enabled = true;
+    s.line_stipple_pattern = std::uint16_t(rng.next());
+  }
+  if (rng.below(6) == 0) {
+    // A viewport reaching past the framebuffer: rows outside it are never drawn.
+    s.viewport = {rng.uniform(-60, 20), rng.uniform(-70, 20), rng.uniform(150, 320),
+                  rng.uniform(120, 300)};
+  }
   return s;
 }
 
@@ -84,13 +113,27 @@ std::vector<Op> random_ops(std::uint64_t seed) {
       ops.push_back(op);
       continue;
     }
-    const int kind = int(rng.below(5));
-    op.mode = kind == 0 ? Primitive::lines : (kind == 1 ? Primitive::points : Primitive::triangles);
+    const int kind = int(rng.below(8));
+    constexpr Primitive kModes[8] = {
+        Primitive::lines,     Primitive::points, Primitive::triangles,      Primitive::triangles,
+        Primitive::triangles, Primitive::quads,  Primitive::triangle_strip, Primitive::line_strip};
+    op.mode = kModes[kind];
     const int vertices = op.mode == Primitive::lines    ? 2 * (1 + int(rng.below(20)))
                          : op.mode == Primitive::points ? 1 + int(rng.below(30))
+                         : op.mode == Primitive::quads  ? 4 * (1 + int(rng.below(30)))
                                                         : 3 * (1 + int(rng.below(40)));
-    const double size = rng.uniform(3, 90);
-    const double cx = rng.uniform(0, kWidth), cy = rng.uniform(0, kHeight);
+    if (kind == 3 || kind == 4) {
+      // Indexed: vertices shared at random, as a mesh shares them.
+      const int count = 3 * (1 + int(rng.below(60)));
+      for (int k = 0; k < count; ++k)
+        op.indices.push_back(std::uint32_t(rng.below(std::uint64_t(vertices))));
+    }
+    // A quarter of the draws are of pixel-sized primitives, half of those about the
+    // boundary between two rows of tiles (bands of two threads).
+    const bool fine = rng.below(4) == 0;
+    const double size = fine ? rng.uniform(0.6, 2.5) : rng.uniform(3, 90);
+    const double cx = rng.uniform(0, kWidth);
+    const double cy = fine && rng.below(2) == 0 ? 64 + rng.uniform(-3, 3) : rng.uniform(0, kHeight);
     for (int v = 0; v < vertices; ++v) {
       op.positions.insert(op.positions.end(),
                           {float(cx + rng.uniform(-size, size)),
@@ -112,9 +155,10 @@ struct Result2 {
 };
 
 // Runs the ops; `flush_every` > 0 flushes after every that many ops (deferred only).
-// `scramble` changes each state after its draw is queued, which must not matter.
+// `scramble` changes each state after its draw is queued, which must not matter. `stats`
+// (drawing at once only) collects each draw's statistics.
 Result2 run(const std::vector<Op>& ops, int threads, bool deferred, int flush_every,
-            bool scramble = false) {
+            bool scramble = false, std::vector<DrawStats>* stats = nullptr) {
   Framebuffer fb = must(Framebuffer::create(kWidth, kHeight));
   fb.clear_color({10, 20, 30, 255});
   fb.clear_depth(0.9);
@@ -132,7 +176,11 @@ Result2 run(const std::vector<Op>& ops, int threads, bool deferred, int flush_ev
       a.positions = {positions.data(), 3, 0};
       a.colors = {colors.data(), 4, 0};
       a.normals = {normals.data(), 3, 0};
-      EXPECT_TRUE(renderer.draw(fb, state, a, {op.mode, 0, a.count, {}}).ok());
+      const DrawCall call = op.indices.empty()
+                                ? DrawCall{op.mode, 0, a.count, {}}
+                                : DrawCall{op.mode, 0, op.indices.size(), op.indices};
+      EXPECT_TRUE(renderer.draw(fb, state, a, call).ok());
+      if (stats != nullptr) stats->push_back(renderer.last_stats());
       if (scramble) {
         // The caller's arrays and state may change or die once draw returns.
         std::fill(positions.begin(), positions.end(), 0.0f);
@@ -178,6 +226,41 @@ TEST(DeferredRendering, EqualsDrawingAtOnceForAnyThreadCountAndFlushPoints) {
   EXPECT_GT(changed, pixels / 2);
 }
 
+bool same_stats(const std::vector<DrawStats>& a, const std::vector<DrawStats>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const DrawStats &p = a[k], &q = b[k];
+    if (p.vertices_transformed != q.vertices_transformed || p.primitives != q.primitives ||
+        p.clipped != q.clipped || p.culled != q.culled ||
+        p.triangles_rasterized != q.triangles_rasterized || p.fragments != q.fragments) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(DeferredRendering, BandsAndTilesGiveTheSamePixelsAndCountsAsOneThread) {
+  std::uint64_t culled = 0, clipped = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const std::vector<Op> ops = random_ops(seed * 104729);
+    std::vector<DrawStats> one;
+    const Result2 at_once = run(ops, 1, false, 0, false, &one);
+    for (const DrawStats& st : one) {
+      culled += st.culled;
+      clipped += st.clipped;
+    }
+    for (int threads = 2; threads <= 5; ++threads) {
+      std::vector<DrawStats> many;
+      ASSERT_TRUE(same(at_once, run(ops, threads, false, 0, false, &many)))
+          << "seed " << seed << ", " << threads << " threads";
+      ASSERT_TRUE(same_stats(one, many)) << "seed " << seed << ", " << threads << " threads";
+    }
+  }
+  // The sequences cull and clip.
+  EXPECT_GT(culled, 100u);
+  EXPECT_GT(clipped, 100u);
+}
+
 TEST(DeferredRendering, NothingReachesTheFramebufferBeforeTheFlush) {
   Framebuffer fb = must(Framebuffer::create(64, 64));
   fb.clear_color({0, 0, 0, 255});
@@ -187,12 +270,13 @@ TEST(DeferredRendering, NothingReachesTheFramebufferBeforeTheFlush) {
   RenderState s;
   s.set_viewport_to(64, 64);
   s.projection = must(gl_ortho(0, 64, 0, 64, -1, 1));
-  const std::vector<float> quad = {4, 4, 0, 60, 4, 0, 60, 60, 0, 4, 60, 0};
+  // Independent triangles from the arrays are queued at any thread count above one.
+  const std::vector<float> quad = {4, 4, 0, 60, 4, 0, 60, 60, 0, 4, 4, 0, 60, 60, 0, 4, 60, 0};
   VertexArrays a;
-  a.count = 4;
+  a.count = 6;
   a.positions = {quad.data(), 3, 0};
   s.current_color = {1, 0, 0, 1};
-  ASSERT_TRUE(renderer.draw(fb, s, a, {Primitive::quads, 0, 4, {}}).ok());
+  ASSERT_TRUE(renderer.draw(fb, s, a, {Primitive::triangles, 0, 6, {}}).ok());
   ClearRequest clear;
   clear.color = true;
   clear.color_value = {0, 0, 1, 1};
@@ -206,7 +290,7 @@ TEST(DeferredRendering, NothingReachesTheFramebufferBeforeTheFlush) {
   // Turning deferral off flushes what is queued.
   s.scissor.enabled = false;
   s.current_color = {0, 1, 0, 1};
-  ASSERT_TRUE(renderer.draw(fb, s, a, {Primitive::quads, 0, 4, {}}).ok());
+  ASSERT_TRUE(renderer.draw(fb, s, a, {Primitive::triangles, 0, 6, {}}).ok());
   renderer.set_deferred(false);
   EXPECT_EQ(fb.color().at(40, 40).g, 255);
 }

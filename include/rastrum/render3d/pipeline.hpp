@@ -326,10 +326,15 @@ class Renderer {
   // and depth stay in cache, in one parallel pass instead of one per draw. The pixels
   // are the same as without deferral. The target must stay alive and untouched until the
   // flush; a draw or clear for another target, or a queue grown past its bound, flushes
-  // first. Turning deferral off flushes. A renderer of one thread has no tiles to share
-  // out: it draws each batch of primitives over the whole target as soon as the batch is
-  // set up, deferred or not, which is faster still (the records are then in cache and no
-  // primitive is visited once per tile it meets).
+  // first. Turning deferral off flushes. Only renderers of two threads or more queue, and
+  // of two to four threads only independent triangles straight from the arrays (their
+  // vertices are transformed batch by batch, by the thread that sets them up). The other
+  // draws flush the queue and are drawn at once, deferred or not, which is faster still:
+  // one thread draws each batch of primitives over the whole target as soon as the batch
+  // is set up (the records are then in cache and no primitive is visited once per tile it
+  // meets); two to four threads each set up every primitive and draw what falls in their
+  // own band of rows of tiles, so that nothing but the transformed vertices passes from
+  // one thread to another.
   void set_deferred(bool on);
   bool deferred() const;
   void flush();
