@@ -373,8 +373,17 @@ struct Renderer::Impl {
   void transform_unlit(std::size_t begin, std::size_t end);
   [[gnu::always_inline]] inline WindowVertex to_window(const float* v) const;
   Rgba8 flat_color(const float* v, bool back) const;
+  // Drawn by bands, what a band does with a polygon: leaves it (its vertices are clipped
+  // by no plane and span no row of the band), draws it, or draws it and counts it when it
+  // is culled (the band of the first row inside the bounds; band 0 for clipped polygons
+  // and those whose rows miss the bounds).
+  static constexpr int kOutsideBand = 0, kInBand = 1, kCountsCulled = 2;
+  [[gnu::always_inline]] inline int band_verdict(const std::uint32_t* ids, int n,
+                                                 const Chunk& chunk) const;
+  // `verdict`: band_verdict's, when the caller has it.
   void triangle_or_polygon(const std::uint32_t* ids, int n, std::uint32_t provoking, Chunk& chunk,
-                           Scratch& sc, DrawStats& st, const std::uint8_t* edge_flags = nullptr);
+                           Scratch& sc, DrawStats& st, const std::uint8_t* edge_flags = nullptr,
+                           int verdict = -1);
   void unfilled_polygon(PolygonMode mode, const WindowVertex* const* wp, const float* const* rec,
                         const std::uint8_t* flags, int count, int offset, bool back, Rgba8 flat,
                         Chunk& chunk);
@@ -771,9 +780,29 @@ Rgba8 Renderer::Impl::flat_color(const float* v, bool back) const {
           detail::to_unorm8(c[3])};
 }
 
+int Renderer::Impl::band_verdict(const std::uint32_t* ids, int n, const Chunk& chunk) const {
+  if (chunk.bands == 1) return kCountsCulled;
+  PlaneMask any = 0;
+  std::int32_t y0 = INT32_MAX, y1 = INT32_MIN;
+  for (int k = 0; k < n; ++k) {
+    any |= codes[ids[k]];
+    y0 = std::min(y0, window[ids[k]].y);
+    y1 = std::max(y1, window[ids[k]].y);
+  }
+  // Clipped: every band goes on and band 0 counts (clipping can only shrink the rows).
+  if (any != 0) return chunk.band == 0 ? kCountsCulled : kInBand;
+  const std::int64_t row0 =
+      std::max(fragment.bounds.ymin, std::int64_t(y0 >> detail::kSubpixelBits));
+  const std::int64_t row1 =
+      std::min(fragment.bounds.ymax, std::int64_t(y1 >> detail::kSubpixelBits));
+  if (row0 > row1) return chunk.band == 0 ? kCountsCulled : kOutsideBand;
+  if (!detail::band_meets(chunk, row0, row1)) return kOutsideBand;
+  return detail::band_holds(chunk, row0) ? kCountsCulled : kInBand;
+}
+
 void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::uint32_t provoking,
                                          Chunk& chunk, Scratch& sc, DrawStats& st,
-                                         const std::uint8_t* edge_flags) {
+                                         const std::uint8_t* edge_flags, int verdict) {
   const RenderState& s = *state;
   const int stride = layout.stride;
   ++st.primitives;
@@ -799,30 +828,12 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
     sc.vp.resize(std::size_t(capacity));
   }
   const WindowVertex** wp = capacity > kLocal ? sc.wp.data() : local_wp;
-  // Drawn by bands: the band of the first row the polygon's vertices span inside the bounds
-  // counts it when culled, and a band that none of those rows meets leaves it at once (a
-  // clipped polygon goes on in every band and band 0 counts it).
-  bool counts_culled = chunk.band == 0;
+  if (verdict < 0) verdict = band_verdict(ids, n, chunk);
+  if (verdict == kOutsideBand) return;
+  const bool counts_culled = verdict == kCountsCulled;
   if (any == 0) {
     for (int k = 0; k < n; ++k)
       wp[k] = &window[ids[k]];
-    if (chunk.bands > 1) {
-      std::int32_t y0 = wp[0]->y, y1 = wp[0]->y;
-      for (int k = 1; k < n; ++k) {
-        y0 = std::min(y0, wp[k]->y);
-        y1 = std::max(y1, wp[k]->y);
-      }
-      const std::int64_t row0 =
-          std::max(fragment.bounds.ymin, std::int64_t(y0 >> detail::kSubpixelBits));
-      const std::int64_t row1 =
-          std::min(fragment.bounds.ymax, std::int64_t(y1 >> detail::kSubpixelBits));
-      if (row0 <= row1) {
-        if (!detail::band_meets(chunk, row0, row1)) return;
-        counts_culled = detail::band_holds(chunk, row0);
-      } else if (chunk.band != 0) {
-        return;
-      }
-    }
   } else {
     ++st.clipped;
     sc.polygon.resize(std::size_t(n) * std::size_t(stride));
@@ -1341,17 +1352,24 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
             m.line(id(p), id(0), id(0), chunk, sc, st, stipple_start(p));
           }
           break;
-        case Primitive::triangles:
+        case Primitive::triangles: {
           ids[0] = id(3 * p);
           ids[1] = id(3 * p + 1);
           ids[2] = id(3 * p + 2);
+          // Another band's triangle is left here, without a call.
+          const int verdict = m.band_verdict(ids, 3, chunk);
+          if (verdict == Impl::kOutsideBand) {
+            ++st.primitives;
+            break;
+          }
           if (edge_flags != nullptr) {
             for (int k = 0; k < 3; ++k)
               flags[k] = edge_flag(ids[k]);
           }
           m.triangle_or_polygon(ids, 3, ids[2], chunk, sc, st,
-                                edge_flags != nullptr ? flags : nullptr);
+                                edge_flags != nullptr ? flags : nullptr, verdict);
           break;
+        }
         case Primitive::triangle_strip:
           // Odd triangles swap their first two vertices to keep the strip's orientation.
           ids[0] = id(p % 2 == 0 ? p : p + 1);
@@ -1450,7 +1468,10 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
     if (m.chunks.size() < base + batch) m.chunks.resize(base + batch);
     for (std::size_t c = base; c < base + batch; ++c) {
       m.chunks[c].in_order = in_order;
-      if (m.chunks[c].bands != 1) m.chunks[c].set_band(0, 1);
+      if (getenv("BANDTEST"))
+        m.chunks[c].set_band(atoi(getenv("BANDTEST")), 2);
+      else if (m.chunks[c].bands != 1)
+        m.chunks[c].set_band(0, 1);
       m.chunks[c].bins.resize(in_order ? 1 : std::size_t(m.grid.count()));
     }
     m.pool.run(batch, [&](std::size_t c, int worker) {

@@ -948,6 +948,10 @@ std::uint64_t raster_in_order(const FragmentState& state, const Chunk& chunk) {
   std::uint64_t written = 0;
   const int step = chunk.bands * kTileSize;
   for (std::uint32_t entry : chunk.bins[0]) {
+    if (entry >> 30 == kFragmentRecord) {  // made only in the band's rows
+      written += raster_fragment(state, chunk.fragments[entry & ((1u << 30) - 1)], state.bounds);
+      continue;
+    }
     const auto [y0, y1] = entry_rows(chunk, entry);
     std::int64_t top = (y0 >> 6) * kTileSize;
     while (chunk.band_of_row[std::size_t(top >> 6)] != chunk.band)
