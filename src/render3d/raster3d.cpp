@@ -718,6 +718,30 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
               state.offset_units * kDepthUnit;
     }
   }
+  // Drawn in order, a pixel's stored depth only moves, until the draw ends, the way that
+  // makes the test harder to pass (GL_LESS, GL_LEQUAL: it falls; GL_GREATER, GL_GEQUAL: it
+  // rises; GL_EQUAL: it stays): a centre that fails the test now fails it when its record
+  // is rasterized, and is dropped before it is shaded. The band's thread alone writes its
+  // rows, so the read races with nothing.
+  if (tiny_count > 0 && chunk.in_order && state.depth_test &&
+      state.depth_func != CompareFunc::notequal && state.depth_func != CompareFunc::always) {
+    const std::uint32_t* depth = state.target->depth().data();
+    const std::size_t width = std::size_t(state.target->width());
+    int kept = 0;
+    for (int k = 0; k < tiny_count; ++k) {
+      if (!band_holds(chunk, tiny[k][1])) continue;
+      const float fx = float(tiny[k][0]) + 0.5f - t.ox;
+      const float fy = float(tiny[k][1]) + 0.5f - t.oy;
+      const std::uint32_t z = depth_value(t.z0 + t.dzdx * fx + t.dzdy * fy);
+      const std::uint32_t stored = depth[std::size_t(tiny[k][1]) * width + std::size_t(tiny[k][0])];
+      if (!compare(state.depth_func, z, stored)) continue;
+      tiny[kept][0] = tiny[k][0];
+      tiny[kept][1] = tiny[k][1];
+      ++kept;
+    }
+    if (kept == 0) return counted;
+    tiny_count = kept;
+  }
   t.planes = std::uint32_t(chunk.pool.size());
   // A triangle finished here needs its planes only until its fragments are shaded.
   float tiny_planes[3 * (kMaxVaryings + 1)];  // and the plane of 1/w

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "rastrum/render3d/mesh.hpp"
@@ -852,9 +854,12 @@ TEST(Renderer, SmallFlatTrianglesLandInOrderAsTheExactCoverageSays) {
 
 TEST(Renderer, TrianglesFinishedAtSetupEqualTheTileRasterizer) {
   // A triangle whose box holds at most four pixels is finished at setup: its covered
-  // pixels become fragment records with depth and colour already computed. An alpha test
-  // that always passes sends the same triangles through the general tile rasterizer
-  // instead; colour and depth must agree bit for bit, under perspective, smooth and flat.
+  // pixels become fragment records with depth and colour already computed, and, drawn in
+  // order, those that already fail the depth test are dropped unshaded. An alpha test that always
+  // passes sends the same triangles through the general tile rasterizer instead; colour, depth and
+  // the fragments written must agree bit for bit, under perspective, smooth and flat, with and
+  // without depth writes, by one thread, by bands (2, 3) and by tiles (5), from arrays and through
+  // indices.
   const int w = 157, h = 101;
   Rng rng{91};
   const int n = 20000;
@@ -870,41 +875,64 @@ TEST(Renderer, TrianglesFinishedAtSetupEqualTheTileRasterizer) {
       col.insert(col.end(), {float(rng.unit()), float(rng.unit()), float(rng.unit()), 1});
     }
   }
+  std::vector<std::uint32_t> in_order(std::size_t(3 * n));
+  for (std::size_t k = 0; k < in_order.size(); ++k)
+    in_order[k] = std::uint32_t(k);
   std::uint64_t finished_pixels = 0;
   for (const r3::ShadeModel shade : {r3::ShadeModel::smooth, r3::ShadeModel::flat}) {
-    for (int threads : {1, 2}) {
-      std::vector<r3::Framebuffer> results;
-      for (const bool general : {false, true}) {
-        auto fb = r3::Framebuffer::create(w, h).value();
-        fb.clear_color({0, 0, 0, 0});
-        fb.clear_depth(1.0);
-        r3::RenderState s;
-        s.set_viewport_to(w, h);
-        s.depth_test = true;
-        s.shade_model = shade;
-        s.alpha_test = general;
-        s.alpha_func = r3::CompareFunc::gequal;  // alpha >= 0: every fragment passes
-        r3::VertexArrays a;
-        a.count = std::size_t(3 * n);
-        a.positions = {pos.data(), 4, 0};
-        a.colors = {col.data(), 4, 0};
-        r3::Renderer renderer(threads);
-        ASSERT_TRUE(renderer.draw(fb, s, a, {r3::Primitive::triangles, 0, a.count, {}}).ok());
-        results.push_back(std::move(fb));
-      }
-      for (int j = 0; j < h; ++j) {
-        for (int i = 0; i < w; ++i) {
-          const Rgba8 p = results[0].color().at(i, j), q = results[1].color().at(i, j);
-          ASSERT_TRUE(p.r == q.r && p.g == q.g && p.b == q.b && p.a == q.a)
-              << "pixel " << i << "," << j << " threads " << threads;
-          ASSERT_EQ(results[0].depth_at(i, j), results[1].depth_at(i, j))
-              << "pixel " << i << "," << j << " threads " << threads;
-          finished_pixels += p.a != 0;
+    for (const r3::CompareFunc func : {r3::CompareFunc::less, r3::CompareFunc::lequal,
+                                       r3::CompareFunc::greater, r3::CompareFunc::gequal}) {
+      for (const bool mask : {true, false}) {
+        for (int threads : {1, 2, 3, 5}) {
+          for (const bool indexed : {false, true}) {
+            std::vector<r3::Framebuffer> results;
+            std::uint64_t written[2] = {0, 0};
+            for (const bool general : {false, true}) {
+              auto fb = r3::Framebuffer::create(w, h).value();
+              fb.clear_color({0, 0, 0, 0});
+              fb.clear_depth(
+                  func == r3::CompareFunc::greater || func == r3::CompareFunc::gequal ? 0.0 : 1.0);
+              r3::RenderState s;
+              s.set_viewport_to(w, h);
+              s.depth_test = true;
+              s.depth_func = func;
+              s.depth_mask = mask;
+              s.shade_model = shade;
+              s.alpha_test = general;
+              s.alpha_func = r3::CompareFunc::gequal;  // alpha >= 0: every fragment passes
+              r3::VertexArrays a;
+              a.count = std::size_t(3 * n);
+              a.positions = {pos.data(), 4, 0};
+              a.colors = {col.data(), 4, 0};
+              r3::Renderer renderer(threads);
+              const r3::DrawCall call{r3::Primitive::triangles, 0, a.count,
+                                      indexed ? std::span<const std::uint32_t>(in_order)
+                                              : std::span<const std::uint32_t>()};
+              ASSERT_TRUE(renderer.draw(fb, s, a, call).ok());
+              written[general ? 1 : 0] = renderer.last_stats().fragments;
+              results.push_back(std::move(fb));
+            }
+            const std::string where = "threads " + std::to_string(threads) +
+                                      (indexed ? " indexed" : "") + " func " +
+                                      std::to_string(int(func)) + (mask ? "" : " no writes");
+            EXPECT_EQ(written[0], written[1]) << where;
+            for (int j = 0; j < h; ++j) {
+              for (int i = 0; i < w; ++i) {
+                const Rgba8 p = results[0].color().at(i, j), q = results[1].color().at(i, j);
+                ASSERT_TRUE(p.r == q.r && p.g == q.g && p.b == q.b && p.a == q.a)
+                    << "pixel " << i << "," << j << " " << where;
+                ASSERT_EQ(results[0].depth_at(i, j), results[1].depth_at(i, j))
+                    << "pixel " << i << "," << j << " " << where;
+                finished_pixels += p.a != 0;
+              }
+            }
+          }
         }
       }
     }
   }
-  EXPECT_GT(finished_pixels, std::uint64_t(4 * w * h / 2));  // the triangles cover much
+  // The triangles cover much.
+  EXPECT_GT(finished_pixels, std::uint64_t(2 * 4 * 2 * 4 * 2 * w * h / 2));
 }
 
 TEST(Renderer, IndexedDrawTransformsSharedVerticesOnce) {
