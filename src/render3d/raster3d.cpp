@@ -970,20 +970,20 @@ std::uint64_t raster_in_order(const FragmentState& state, const Chunk& chunk) {
   // Each record inside each tile row of the band it meets (most meet one: setup keeps
   // only those that meet the band, and fragment records only in it).
   std::uint64_t written = 0;
-  const int step = chunk.bands * kTileSize;
+  const int step = chunk.bands * kBandRows;
   for (std::uint32_t entry : chunk.bins[0]) {
     if (entry >> 30 == kFragmentRecord) {  // made only in the band's rows
       written += raster_fragment(state, chunk.fragments[entry & ((1u << 30) - 1)], state.bounds);
       continue;
     }
     const auto [y0, y1] = entry_rows(chunk, entry);
-    std::int64_t top = (y0 >> 6) * kTileSize;
-    while (chunk.band_of_row[std::size_t(top >> 6)] != chunk.band)
-      top += kTileSize;
+    std::int64_t top = (y0 >> kBandShift) * kBandRows;
+    while (chunk.band_of_row[std::size_t(top >> kBandShift)] != chunk.band)
+      top += kBandRows;
     for (; top <= y1; top += step) {
       PixelRect clip = state.bounds;
       clip.ymin = std::max(clip.ymin, top);
-      clip.ymax = std::min(clip.ymax, top + kTileSize - 1);
+      clip.ymax = std::min(clip.ymax, top + kBandRows - 1);
       written += raster_entry(state, chunk, entry, clip);
     }
   }

@@ -27,7 +27,13 @@ inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int32_t kSubpixelOne = 1 << kSubpixelBits;
 inline constexpr std::int32_t kSubpixelHalf = kSubpixelOne / 2;
 inline constexpr int kTileSize = 64;
-inline constexpr int kMaxTileRows = (kMaxImageSide + kTileSize - 1) / kTileSize;
+// Drawing by bands, each thread's band is every threads-th run of kBandRows rows: the
+// rows of tiles, which the whole-buffer clear hands to the same threads (measured: runs of
+// 32 or 16 rows, finer shares of each draw, made gears at two threads a third slower).
+inline constexpr int kBandShift = 6;
+inline constexpr int kBandRows = 1 << kBandShift;
+inline constexpr int kMaxBandRuns = (kMaxImageSide + kBandRows - 1) / kBandRows;
+static_assert(kBandRows == kTileSize);
 // Drawing by bands, at most this many threads (each band sets up every primitive).
 inline constexpr int kMaxBands = 4;
 
@@ -149,11 +155,11 @@ struct alignas(64) Chunk {
   // rows r with r % bands == band.
   bool in_order = false;
   int band = 0, bands = 1;
-  std::array<std::uint8_t, kMaxTileRows> band_of_row{};  // tile row -> its band (no divisions)
+  std::array<std::uint8_t, kMaxBandRuns> band_of_row{};  // run of rows -> its band (no divisions)
   void set_band(int b, int count) {
     band = b;
     bands = count;
-    for (int r = 0; r < kMaxTileRows; ++r)
+    for (int r = 0; r < kMaxBandRuns; ++r)
       band_of_row[std::size_t(r)] = std::uint8_t(r % count);
   }
 };
@@ -161,7 +167,7 @@ struct alignas(64) Chunk {
 // Whether the band of `chunk` holds a pixel of the rows y0..y1 (inside the framebuffer).
 inline bool band_meets(const Chunk& chunk, std::int64_t y0, std::int64_t y1) {
   if (chunk.bands == 1) return true;
-  const int r0 = int(y0 >> 6), r1 = int(y1 >> 6);
+  const int r0 = int(y0 >> kBandShift), r1 = int(y1 >> kBandShift);
   if (r1 - r0 >= chunk.bands - 1) return true;
   for (int r = r0; r <= r1; ++r) {
     if (chunk.band_of_row[std::size_t(r)] == chunk.band) return true;
@@ -172,7 +178,7 @@ inline bool band_meets(const Chunk& chunk, std::int64_t y0, std::int64_t y1) {
 // Whether row y belongs to the band of `chunk`: the band that counts a primitive whose
 // first row is y, so that every primitive is counted once over the bands.
 inline bool band_holds(const Chunk& chunk, std::int64_t y) {
-  return chunk.band_of_row[std::size_t(y >> 6)] == chunk.band;
+  return chunk.band_of_row[std::size_t(y >> kBandShift)] == chunk.band;
 }
 
 enum RecordKind : std::uint32_t {
