@@ -1468,10 +1468,7 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
     if (m.chunks.size() < base + batch) m.chunks.resize(base + batch);
     for (std::size_t c = base; c < base + batch; ++c) {
       m.chunks[c].in_order = in_order;
-      if (getenv("BANDTEST"))
-        m.chunks[c].set_band(atoi(getenv("BANDTEST")), 2);
-      else if (m.chunks[c].bands != 1)
-        m.chunks[c].set_band(0, 1);
+      if (m.chunks[c].bands != 1) m.chunks[c].set_band(0, 1);
       m.chunks[c].bins.resize(in_order ? 1 : std::size_t(m.grid.count()));
     }
     m.pool.run(batch, [&](std::size_t c, int worker) {
