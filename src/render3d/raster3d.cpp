@@ -671,19 +671,26 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
     // Each of the (at most four) centres in the box, in rows from the bottom: written to
     // the next slot whether inside or not, the slot kept only when inside, so that which
     // centres are inside (unpredictable on a fine mesh) costs no branch.
+    // Drawn by bands, only the centres in the band's rows are kept, though any centre
+    // inside decides what the triangle counts for.
     tiny_count = 0;
+    std::int64_t inside = 0;
     const TriangleEdges e = triangle_edges(t.x, t.y);
     for (std::int64_t j = t.box.ymin; j <= t.box.ymax; ++j) {
+      const std::int64_t held = band_holds(chunk, j) ? 1 : 0;
       for (std::int64_t i = t.box.xmin; i <= t.box.xmax; ++i) {
         const std::int64_t f0 = e.a[0] * i + e.b[0] * j + e.c[0];
         const std::int64_t f1 = e.a[1] * i + e.b[1] * j + e.c[1];
         const std::int64_t f2 = e.a[2] * i + e.b[2] * j + e.c[2];
+        const std::int64_t in = (f0 | f1 | f2) >= 0 ? 1 : 0;
         tiny[tiny_count][0] = i;
         tiny[tiny_count][1] = j;
-        tiny_count += (f0 | f1 | f2) >= 0 ? 1 : 0;
+        inside |= in;
+        tiny_count += int(in & held);
       }
     }
-    if (tiny_count == 0) return false;
+    if (inside == 0) return false;
+    if (tiny_count == 0) return counted;
   }
   t.back_facing = back_facing;
   t.flat = flat;
@@ -718,25 +725,30 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
               state.offset_units * kDepthUnit;
     }
   }
-  // Drawn in order, a pixel's stored depth only moves, until the draw ends, the way that
-  // makes the test harder to pass (GL_LESS, GL_LEQUAL: it falls; GL_GREATER, GL_GEQUAL: it
-  // rises; GL_EQUAL: it stays): a centre that fails the test now fails it when its record
-  // is rasterized, and is dropped before it is shaded. The band's thread alone writes its
-  // rows, so the read races with nothing.
-  if (tiny_count > 0 && chunk.in_order && state.depth_test &&
-      state.depth_func != CompareFunc::notequal && state.depth_func != CompareFunc::always) {
+  // The depth of each centre kept, in the depth buffer's units. Drawn in order, a pixel's
+  // stored depth only moves, until the draw ends, the way that makes the test harder to
+  // pass (GL_LESS, GL_LEQUAL: it falls; GL_GREATER, GL_GEQUAL: it rises; GL_EQUAL: it
+  // stays): a centre that fails the test now fails it when its record is rasterized, and
+  // is dropped before it is shaded. The band's thread alone writes its rows, so the read
+  // races with nothing.
+  std::uint32_t tiny_depth[4] = {0, 0, 0, 0};
+  if (tiny_count > 0 && state.depth_test) {
+    const bool drop = chunk.in_order && state.depth_func != CompareFunc::notequal &&
+                      state.depth_func != CompareFunc::always;
     const std::uint32_t* depth = state.target->depth().data();
     const std::size_t width = std::size_t(state.target->width());
     int kept = 0;
     for (int k = 0; k < tiny_count; ++k) {
-      if (!band_holds(chunk, tiny[k][1])) continue;
       const float fx = float(tiny[k][0]) + 0.5f - t.ox;
       const float fy = float(tiny[k][1]) + 0.5f - t.oy;
       const std::uint32_t z = depth_value(t.z0 + t.dzdx * fx + t.dzdy * fy);
-      const std::uint32_t stored = depth[std::size_t(tiny[k][1]) * width + std::size_t(tiny[k][0])];
-      if (!compare(state.depth_func, z, stored)) continue;
+      if (drop && !compare(state.depth_func, z,
+                           depth[std::size_t(tiny[k][1]) * width + std::size_t(tiny[k][0])])) {
+        continue;
+      }
       tiny[kept][0] = tiny[k][0];
       tiny[kept][1] = tiny[k][1];
+      tiny_depth[kept] = z;
       ++kept;
     }
     if (kept == 0) return counted;
@@ -779,13 +791,12 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
   if (tiny_count > 0) {
     const float* planes = tiny_planes;
     for (int k = 0; k < tiny_count; ++k) {
-      if (!band_holds(chunk, tiny[k][1])) continue;
       const float fx = float(tiny[k][0]) + 0.5f - t.ox;
       const float fy = float(tiny[k][1]) + 0.5f - t.oy;
       FragmentRecord f;
       f.x = std::uint16_t(tiny[k][0]);
       f.y = std::uint16_t(tiny[k][1]);
-      if (state.depth_test) f.depth = depth_value(t.z0 + t.dzdx * fx + t.dzdy * fy);
+      f.depth = tiny_depth[k];
       f.color =
           state.shade == ShadeModel::flat
               ? t.flat
