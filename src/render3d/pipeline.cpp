@@ -1095,6 +1095,15 @@ void Renderer::Impl::mark_tiles(const std::vector<std::uint32_t>& touched) {
 
 namespace {
 
+// Adds a part of a draw's counts (all but the vertices transformed, counted once).
+void add_counts(DrawStats& to, const DrawStats& from) {
+  to.primitives += from.primitives;
+  to.clipped += from.clipped;
+  to.culled += from.culled;
+  to.triangles_rasterized += from.triangles_rasterized;
+  to.fragments += from.fragments;
+}
+
 // Empties a chunk for reuse, keeping its buffers.
 void reset_chunk(detail::Chunk& chunk) {
   for (std::uint32_t t : chunk.touched)
@@ -1441,13 +1450,12 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
         });
     // Every primitive reaches band 0, which counts it and the clipped ones; culled and
     // rasterized triangles and fragments are each counted by one band.
-    m.stats.primitives += band_stats[0].primitives;
-    m.stats.clipped += band_stats[0].clipped;
-    for (const DrawStats& st : band_stats) {
-      m.stats.culled += st.culled;
-      m.stats.triangles_rasterized += st.triangles_rasterized;
-      m.stats.fragments += st.fragments;
+    for (std::size_t band = 1; band < band_stats.size(); ++band) {
+      band_stats[band].primitives = 0;
+      band_stats[band].clipped = 0;
     }
+    for (const DrawStats& st : band_stats)
+      add_counts(m.stats, st);
     return {};
   }
   // One thread draws each chunk as soon as it is set up, over the whole framebuffer: no
@@ -1483,12 +1491,7 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
         st.fragments = detail::raster_in_order(m.fragment, chunk);
         reset_chunk(chunk);
       }
-      DrawStats& total = chunk_stats[c];
-      total.primitives += st.primitives;
-      total.clipped += st.clipped;
-      total.culled += st.culled;
-      total.triangles_rasterized += st.triangles_rasterized;
-      total.fragments += st.fragments;
+      add_counts(chunk_stats[c], st);
     });
     if (in_order) continue;
     // Queue the batch's chunks as one operation with the draw's fragment state.
@@ -1506,13 +1509,8 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
       m.mark_tiles(m.chunks[c].touched);
   }
   if (!m.deferred) m.flush();
-  for (const DrawStats& st : chunk_stats) {
-    m.stats.primitives += st.primitives;
-    m.stats.clipped += st.clipped;
-    m.stats.culled += st.culled;
-    m.stats.triangles_rasterized += st.triangles_rasterized;
-    m.stats.fragments += st.fragments;
-  }
+  for (const DrawStats& st : chunk_stats)
+    add_counts(m.stats, st);
   return {};
 }
 

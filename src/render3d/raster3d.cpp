@@ -922,7 +922,7 @@ namespace {
 
 inline std::uint64_t raster_entry(const FragmentState& state, const Chunk& chunk,
                                   std::uint32_t entry, PixelRect clip) {
-  const std::uint32_t index = entry & ((1u << 30) - 1);
+  const std::uint32_t index = entry_index(entry);
   if (state.general) {
     switch (entry >> 30) {
       case kTriangleRecord:
@@ -955,7 +955,7 @@ std::uint64_t raster_entries(const FragmentState& state, const Chunk& chunk,
 
 // The rows a record's pixels lie in.
 std::pair<std::int64_t, std::int64_t> entry_rows(const Chunk& chunk, std::uint32_t entry) {
-  const std::uint32_t index = entry & ((1u << 30) - 1);
+  const std::uint32_t index = entry_index(entry);
   switch (entry >> 30) {
     case kTriangleRecord:
       return {chunk.triangles[index].box.ymin, chunk.triangles[index].box.ymax};
@@ -984,7 +984,7 @@ std::uint64_t raster_in_order(const FragmentState& state, const Chunk& chunk) {
   const int step = chunk.bands * kBandRows;
   for (std::uint32_t entry : chunk.bins[0]) {
     if (entry >> 30 == kFragmentRecord) {  // made only in the band's rows
-      written += raster_fragment(state, chunk.fragments[entry & ((1u << 30) - 1)], state.bounds);
+      written += raster_fragment(state, chunk.fragments[entry_index(entry)], state.bounds);
       continue;
     }
     const auto [y0, y1] = entry_rows(chunk, entry);

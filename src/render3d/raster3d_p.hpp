@@ -188,6 +188,11 @@ enum RecordKind : std::uint32_t {
   kFragmentRecord = 3
 };
 
+// A bin entry's index into its kind's records (the kind is entry >> 30).
+inline std::uint32_t entry_index(std::uint32_t entry) {
+  return entry & ((1u << 30) - 1);
+}
+
 struct TileGrid {
   int columns = 0, rows = 0;
   int count() const { return columns * rows; }
