@@ -78,9 +78,11 @@ void draw_arrays(Context::State& s, const render3d::VertexArrays& arrays,
     }
   }
   if (rs.viewport.width <= 0 || rs.viewport.height <= 0) return;
+  prepare_texturing(s);
   // The pipeline refuses only what GL leaves undefined (non-finite matrices and the like);
   // GL draws nothing then and reports no error.
   (void)s.renderer.draw(s.framebuffer, rs, arrays, call);
+  release_texturing(s);
 }
 
 Context::Context() = default;

@@ -99,6 +99,12 @@ std::optional<Value> query(Context::State& s, GLenum pname) {
       return ints({double(s.projection.depth())});
     case GL_TEXTURE_STACK_DEPTH:
       return ints({double(s.texture.depth())});
+    case GL_TEXTURE_BINDING_1D:
+      return ints({double(v.textures.bound_1d)});
+    case GL_TEXTURE_BINDING_2D:
+      return ints({double(v.textures.bound_2d)});
+    case GL_MAX_TEXTURE_SIZE:
+      return ints({double(kMaxTextureSize)});
     case GL_MAX_MODELVIEW_STACK_DEPTH:
       return ints({double(kModelviewStackDepth)});
     case GL_MAX_PROJECTION_STACK_DEPTH:
@@ -550,6 +556,10 @@ void restore_groups(GLbitfield mask, const Server& from, Server& to) {
     to.texture_1d = from.texture_1d;
     to.texture_2d = from.texture_2d;
     to.texture_gen = from.texture_gen;
+    to.textures = from.textures;
+    t.texture.env_mode = f.texture.env_mode;
+    t.texture.env_color = f.texture.env_color;
+    t.texture.texgen = f.texture.texgen;
   }
   if (mask & GL_SCISSOR_BIT) t.scissor = f.scissor;
 }

@@ -44,8 +44,17 @@ struct PixelStoreModes {
   GLint row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4;
 };
 
+// Texturing state glPushAttrib(GL_TEXTURE_BIT) saves beside rs.texture (environment and
+// texture generation): the bound texture names.
+struct TextureBindings {
+  GLuint bound_1d = 0, bound_2d = 0;
+  std::array<GLenum, 4> gen_mode{GL_EYE_LINEAR, GL_EYE_LINEAR, GL_EYE_LINEAR, GL_EYE_LINEAR};
+  GLenum env_mode = GL_MODULATE;
+};
+
 struct Server {
   render3d::RenderState rs;
+  TextureBindings textures;
   // Clip planes in eye coordinates, kept when disabled (glGetClipPlane reads them).
   std::array<render3d::Vec4, 6> clip_equation{};
   std::array<bool, 6> clip_enabled{};
@@ -88,6 +97,19 @@ struct ClientState {
   PixelStoreModes pack, unpack;
 };
 
+// A texture object (GL 1.1): its images and parameters, shared with the draws that use it
+// until they are rasterized (a change then copies it first), and what glTexImage was given.
+inline constexpr int kMaxTextureSize = 4096;
+inline constexpr int kMaxTextureLevels = 13;  // log2(kMaxTextureSize) + 1
+struct TextureObject {
+  GLenum target = 0;  // GL_TEXTURE_1D or GL_TEXTURE_2D once bound; 0 for a name only made
+  std::shared_ptr<render3d::Texture> texture = std::make_shared<render3d::Texture>();
+  std::array<GLint, kMaxTextureLevels> internal_format{};  // per level, as given
+  GLfloat priority = 1;
+  GLenum min_filter = GL_NEAREST_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
+  GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT;
+};
+
 struct AttribEntry {
   GLbitfield mask = 0;
   std::unique_ptr<Server> saved;
@@ -128,6 +150,12 @@ struct Context::State {
   GLenum list_mode = GL_COMPILE;
   std::vector<ListOp> compiling_ops;
   int replay_depth = 0;  // > 0 while a list executes
+
+  // Texture objects by name; name 0 is each target's default texture.
+  std::unordered_map<GLuint, TextureObject> textures;
+  TextureObject default_1d, default_2d;
+  TextureObject proxy_1d, proxy_2d;  // sizes and formats only
+  GLuint next_texture_name = 1;
 
   std::vector<AttribEntry> attrib_stack;
   std::vector<ClientAttribEntry> client_attrib_stack;
@@ -175,6 +203,14 @@ ClientArray* client_array_of(Context::State& s, GLenum array);
 // Lights the vertices of the current glBegin/glEnd with their own materials and turns
 // their colours into the lit ones (used when glMaterial was called inside).
 void light_immediate_vertices(Context::State& s);
+
+// The texture bound to GL_TEXTURE_1D or GL_TEXTURE_2D (the default one for name 0).
+TextureObject& bound_texture(Context::State& s, GLenum target);
+// Sets the pipeline's texturing for a draw from the enabled target, its texture when
+// complete, the texture matrix and the generation flags; `release_texturing` drops the
+// draw's reference afterwards, so that a later change of the texture copies nothing.
+void prepare_texturing(Context::State& s);
+void release_texturing(Context::State& s);
 
 // Draws the arrays through the pipeline with the current state (matrices from the
 // stacks, clip planes from the enabled equations).

@@ -1,6 +1,7 @@
 rastrum_module(render3d
   SOURCES
     transform3d.cpp
+    texture.cpp
     matrix_stack.cpp
     pipeline.cpp
     clip.cpp

@@ -241,6 +241,7 @@ struct Layout {
   int user_offset = 0;  // user clip distances
   int user_count = 0;
   int fog = -1;  // fog on: the vertex's fog coordinate or factor
+  int tex = -1;  // textured: s, t, r, q at this offset in each facing's varyings
 };
 
 struct FloatMatrices {
@@ -335,7 +336,8 @@ struct Renderer::Impl {
   struct PendingOp {
     bool is_clear = false;
     FragmentState fragment;
-    std::optional<LightingState> light;  // phong: the lighting the fragments use
+    std::optional<LightingState> light;      // phong: the lighting the fragments use
+    std::shared_ptr<const Texture> texture;  // textured: kept alive until the flush
     std::array<std::uint32_t, 32> stipple{};
     std::size_t chunk_begin = 0, chunk_end = 0;
     ClearOp clear;
@@ -373,6 +375,10 @@ struct Renderer::Impl {
   void transform_unlit(std::size_t begin, std::size_t end);
   [[gnu::always_inline]] inline WindowVertex to_window(const float* v) const;
   Rgba8 flat_color(const float* v, bool back) const;
+  // Vertex v's texture coordinates (array or current value, glTexGen, the texture matrix)
+  // into each facing's varyings of its record `out`.
+  void texture_coordinates(std::size_t v, const float* object, const float* eye,
+                           const float* normal, float* out) const;
   // Drawn by bands, what a band does with a polygon: leaves it (its vertices are clipped
   // by no plane and span no row of the band), draws it, or draws it and counts it when it
   // is culled (the band of the first row inside the bounds; band 0 for clipped polygons
@@ -425,6 +431,10 @@ Status Renderer::Impl::validate(const Framebuffer& target, const RenderState& s,
     return make_error("draw: colour array of " + std::to_string(a.colors.size) +
                       " components, expected 3 or 4");
   }
+  if (a.texcoords.data != nullptr && (a.texcoords.size < 1 || a.texcoords.size > 4)) {
+    return make_error("draw: texture coordinate array of " + std::to_string(a.texcoords.size) +
+                      " components, expected 1 to 4");
+  }
   if (a.colors8.data != nullptr && (a.colors8.size < 3 || a.colors8.size > 4)) {
     return make_error("draw: colour array of " + std::to_string(a.colors8.size) +
                       " components, expected 3 or 4");
@@ -470,6 +480,11 @@ void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
     l.varyings = 10;  // colour, eye position, eye normal
   } else {
     l.varyings = (lit && s.light.model.separate_specular) ? 8 : 4;
+  }
+  const bool textured = s.texture.texture != nullptr && texture_complete(*s.texture.texture);
+  if (textured) {
+    l.tex = l.varyings;
+    l.varyings += 4;
   }
   int next = l.front + l.varyings;
   if (lit && s.light.model.two_side) {
@@ -558,7 +573,24 @@ void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
       s.polygon_mode_front != PolygonMode::fill || s.polygon_mode_back != PolygonMode::fill;
   const bool offset =
       s.depth_test && (s.polygon_offset.fill || s.polygon_offset.line || s.polygon_offset.point);
-  fragment.general = s.fog.enabled || o.alpha_test || o.blend || o.logic ||
+  fragment.texture = nullptr;
+  if (textured) {
+    const Texture& t = *s.texture.texture;
+    fragment.texture = &t;
+    fragment.texture_base = texture_base(t);
+    fragment.env_mode = s.texture.env_mode;
+    const RgbaF& e = s.texture.env_color;
+    fragment.env_color = {std::clamp(e.r, 0.0f, 1.0f), std::clamp(e.g, 0.0f, 1.0f),
+                          std::clamp(e.b, 0.0f, 1.0f), std::clamp(e.a, 0.0f, 1.0f)};
+    fragment.tex_varying = l.tex;
+    const bool mipmapped =
+        t.min_filter != TextureFilter::nearest && t.min_filter != TextureFilter::linear;
+    fragment.tex_lod = mipmapped || t.min_filter != t.mag_filter;
+    const TextureLevel& base = t.levels[std::size_t(t.base_level)];
+    fragment.tex_width = float(base.width);
+    fragment.tex_height = float(t.dimensions == 1 ? 1 : base.height);
+  }
+  fragment.general = textured || s.fog.enabled || o.alpha_test || o.blend || o.logic ||
                      o.write_mask != 0xFFFFFFFFu || fragment.polygon_stipple != nullptr ||
                      fragment.line_stipple || offset || unfilled || s.point_smooth ||
                      s.line_smooth || s.polygon_smooth;
@@ -635,8 +667,12 @@ void Renderer::Impl::transform_block(std::size_t begin, std::size_t end, Scratch
   const Layout& l = layout;
   const bool phong = s.shade_model == ShadeModel::phong;
   const bool lit = s.lighting && !phong;
-  const bool need_eye = lit || phong || l.user_count > 0 || l.fog >= 0;
-  const bool need_normal = lit || phong;
+  const bool textured = l.tex >= 0;
+  bool sphere_map = false;
+  for (const TexGenCoord& g : s.texture.texgen)
+    sphere_map |= textured && g.enabled && g.mode == TexGenMode::sphere_map;
+  const bool need_eye = lit || phong || l.user_count > 0 || l.fog >= 0 || textured;
+  const bool need_normal = lit || phong || sphere_map;
   const bool use_color_material = s.light.color_material;
   if (!need_eye && !need_normal) {
     // Unlit, no user planes (flat or Gouraud colours as given): the branches on the
@@ -732,6 +768,7 @@ void Renderer::Impl::transform_block(std::size_t begin, std::size_t end, Scratch
       const Vec4& pl = user_planes[std::size_t(u)];
       out[l.user_offset + u] = float(pl.x * eye[0] + pl.y * eye[1] + pl.z * eye[2] + pl.w * eye[3]);
     }
+    if (textured) texture_coordinates(v, pos, eye, nrm, out);
     if (l.fog >= 0) {
       // GL's "eye plane absolute" fog coordinate, |z_eye|, as Mesa computes it.
       const float c = std::abs(eye[2]);
@@ -767,6 +804,68 @@ void Renderer::Impl::transform_block(std::size_t begin, std::size_t end, Scratch
     codes[v] = detail::outcode(out, planes, l.user_offset);
     if (codes[v] == 0) window[v] = to_window(out);
   }
+}
+
+void Renderer::Impl::texture_coordinates(std::size_t v, const float* object, const float* eye,
+                                         const float* normal, float* out) const {
+  const TextureUnitState& tu = state->texture;
+  const VertexArrays& a = *arrays;
+  double tc[4] = {state->current_texcoord.x, state->current_texcoord.y, state->current_texcoord.z,
+                  state->current_texcoord.w};
+  if (a.texcoords.data != nullptr) {
+    const float* t = element(a.texcoords.data, a.texcoords.size, a.texcoords.stride, v);
+    tc[1] = 0;
+    tc[2] = 0;
+    tc[3] = 1;
+    for (int k = 0; k < a.texcoords.size; ++k)
+      tc[k] = t[k];
+  }
+  // Sphere mapping (GL 1.3 section 2.10.4): the eye-space reflection of the unit vector
+  // towards the vertex about the normal.
+  double sphere[2] = {0, 0};
+  bool sphere_done = false;
+  for (int k = 0; k < 4; ++k) {
+    const TexGenCoord& g = tu.texgen[std::size_t(k)];
+    if (!g.enabled) continue;
+    switch (g.mode) {
+      case TexGenMode::object_linear:
+        tc[k] = g.object_plane.x * object[0] + g.object_plane.y * object[1] +
+                g.object_plane.z * object[2] + g.object_plane.w * object[3];
+        break;
+      case TexGenMode::eye_linear:
+        tc[k] = g.eye_plane.x * eye[0] + g.eye_plane.y * eye[1] + g.eye_plane.z * eye[2] +
+                g.eye_plane.w * eye[3];
+        break;
+      case TexGenMode::sphere_map:
+        if (k > 1) break;  // only s and t (GL_INVALID_ENUM for r and q at glTexGen)
+        if (!sphere_done) {
+          double ux = eye[0], uy = eye[1], uz = eye[2];
+          const double len = std::sqrt(ux * ux + uy * uy + uz * uz);
+          if (len > 0) {
+            ux /= len;
+            uy /= len;
+            uz /= len;
+          }
+          const double nu = normal[0] * ux + normal[1] * uy + normal[2] * uz;
+          const double rx = ux - 2 * normal[0] * nu, ry = uy - 2 * normal[1] * nu,
+                       rz = uz - 2 * normal[2] * nu;
+          const double m = 2 * std::sqrt(rx * rx + ry * ry + (rz + 1) * (rz + 1));
+          sphere[0] = m > 0 ? rx / m + 0.5 : 0.5;
+          sphere[1] = m > 0 ? ry / m + 0.5 : 0.5;
+          sphere_done = true;
+        }
+        tc[k] = sphere[k];
+        break;
+    }
+  }
+  const Mat4& m = tu.matrix;
+  float result[4];
+  for (int r = 0; r < 4; ++r) {
+    result[r] =
+        float(m.m[r][0] * tc[0] + m.m[r][1] * tc[1] + m.m[r][2] * tc[2] + m.m[r][3] * tc[3]);
+  }
+  std::copy(result, result + 4, out + layout.front + layout.tex);
+  if (layout.back >= 0) std::copy(result, result + 4, out + layout.back + layout.tex);
 }
 
 Rgba8 Renderer::Impl::flat_color(const float* v, bool back) const {
@@ -895,7 +994,7 @@ void Renderer::Impl::triangle_or_polygon(const std::uint32_t* ids, int n, std::u
                               : &vertices[std::size_t(ids[k]) * std::size_t(stride)]) +
             offset;
   }
-  const int varyings = fragment.shade == ShadeModel::flat ? 0 : layout.varyings;
+  const int varyings = fragment.shade == ShadeModel::flat && layout.tex < 0 ? 0 : layout.varyings;
   if (!fragment.general) {
     for (int k = 1; k + 1 < count; ++k) {
       st.triangles_rasterized +=
@@ -976,7 +1075,8 @@ void Renderer::Impl::unfilled_polygon(PolygonMode mode, const WindowVertex* cons
       constexpr float kToPixels = 1.0f / detail::kSubpixelOne;
       detail::setup_point(fragment, grid, float(wp[k]->x) * kToPixels, float(wp[k]->y) * kToPixels,
                           std::clamp(wp[k]->z + z_offset, 0.0f, 1.0f), s.point_size,
-                          vertex_color(rec[k] + offset), chunk, fog >= 0 ? rec[k][fog] : 0.0f);
+                          vertex_color(rec[k] + offset), chunk, fog >= 0 ? rec[k][fog] : 0.0f,
+                          layout.tex >= 0 ? rec[k] + offset + layout.tex : nullptr);
       continue;
     }
     WindowVertex a = *wp[k], b = *wp[next];
@@ -993,9 +1093,10 @@ void Renderer::Impl::unfilled_polygon(PolygonMode mode, const WindowVertex* cons
     stipple += std::uint32_t(std::ceil(
         double(std::max(std::abs(std::int64_t(b.x) - a.x), std::abs(std::int64_t(b.y) - a.y))) /
         detail::kSubpixelOne));
-    const int varyings = fragment.shade == ShadeModel::phong ? 4 : layout.varyings;
-    detail::setup_line(fragment, grid, a, b, flat_shaded ? 0 : varyings, s.line_width, flat_shaded,
-                       flat, chunk, extras);
+    const int varyings =
+        fragment.shade == ShadeModel::phong && layout.tex < 0 ? 4 : layout.varyings;
+    detail::setup_line(fragment, grid, a, b, flat_shaded && layout.tex < 0 ? 0 : varyings,
+                       s.line_width, flat_shaded, flat, chunk, extras);
   }
 }
 
@@ -1048,9 +1149,9 @@ void Renderer::Impl::line(std::uint32_t a, std::uint32_t b, std::uint32_t provok
   const bool flat = fragment.shade == ShadeModel::flat;
   const Rgba8 color =
       flat ? flat_color(&vertices[std::size_t(provoking) * std::size_t(stride)], false) : Rgba8{};
-  const int varyings = fragment.shade == ShadeModel::phong ? 4 : layout.varyings;
-  detail::setup_line(fragment, grid, wa, wb, flat ? 0 : varyings, state->line_width, flat, color,
-                     chunk, extras);
+  const int varyings = fragment.shade == ShadeModel::phong && layout.tex < 0 ? 4 : layout.varyings;
+  detail::setup_line(fragment, grid, wa, wb, flat && layout.tex < 0 ? 0 : varyings,
+                     state->line_width, flat, color, chunk, extras);
 }
 
 void Renderer::Impl::point(std::uint32_t a, Chunk& chunk, DrawStats& st) {
@@ -1064,7 +1165,8 @@ void Renderer::Impl::point(std::uint32_t a, Chunk& chunk, DrawStats& st) {
   constexpr float kToPixels = 1.0f / detail::kSubpixelOne;
   detail::setup_point(fragment, grid, float(w.x) * kToPixels, float(w.y) * kToPixels, w.z,
                       state->point_size, flat_color(v, false), chunk,
-                      layout.fog >= 0 ? v[layout.fog] : 0.0f);
+                      layout.fog >= 0 ? v[layout.fog] : 0.0f,
+                      layout.tex >= 0 ? v + layout.front + layout.tex : nullptr);
 }
 
 void Renderer::Impl::queue_for(Framebuffer& target) {
@@ -1498,6 +1600,7 @@ Status Renderer::draw(Framebuffer& target, const RenderState& state, const Verte
     Impl::PendingOp op;
     op.fragment = m.fragment;
     if (m.fragment.shade == ShadeModel::phong) op.light = state.light;
+    if (m.fragment.texture != nullptr) op.texture = state.texture.texture;
     if (m.fragment.polygon_stipple != nullptr) {
       std::copy_n(m.fragment.polygon_stipple, 32, op.stipple.begin());
     }

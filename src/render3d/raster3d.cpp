@@ -420,8 +420,78 @@ inline void shade_values(const FragmentState& s, const float* planes, int n, boo
     out[3] = c.a / 255.0f;
     return;
   }
+  // Textured, the secondary colour is added after the texture environment.
+  const bool sum = s.secondary && s.texture == nullptr;
   for (int k = 0; k < 4; ++k)
-    out[k] = values[k] + (s.secondary && k < 3 ? values[4 + k] : 0.0f);
+    out[k] = values[k] + (sum && k < 3 ? values[4 + k] : 0.0f);
+}
+
+// The texture coordinates (s / q, t / q) at (fx, fy) from the planes of s, t and q (all
+// divided by w with perspective: the divisions cancel).
+inline void texcoords_at(const FragmentState& s, const float* planes, bool perspective, float fx,
+                         float fy, float& u, float& v) {
+  const float* p = planes + 3 * (s.tex_varying + (perspective ? 1 : 0));
+  const float sv = p[0] + p[1] * fx + p[2] * fy;
+  const float tv = p[3] + p[4] * fx + p[5] * fy;
+  const float qv = p[9] + p[10] * fx + p[11] * fy;
+  u = sv / qv;
+  v = tv / qv;
+}
+
+// GL's level of detail from the texture coordinates' derivatives in window space (GL 1.3
+// section 3.8.8), scaled to the base level's texels.
+inline float level_of_detail(const FragmentState& s, float dsdx, float dtdx, float dsdy,
+                             float dtdy) {
+  const float ux = dsdx * s.tex_width, vx = dtdx * s.tex_height;
+  const float uy = dsdy * s.tex_width, vy = dtdy * s.tex_height;
+  const float rho = std::max(std::sqrt(ux * ux + vx * vx), std::sqrt(uy * uy + vy * vy));
+  return std::log2(rho);
+}
+
+// The texture environment applied to colour c with the texel at (u, v); then the
+// secondary colour (`secondary`, or null) is added.
+inline void texture_stage(const FragmentState& s, float u, float v, float lambda, float (&c)[4],
+                          const float* secondary) {
+  const RgbaF f{std::clamp(c[0], 0.0f, 1.0f), std::clamp(c[1], 0.0f, 1.0f),
+                std::clamp(c[2], 0.0f, 1.0f), std::clamp(c[3], 0.0f, 1.0f)};
+  const RgbaF texel = sample_texture(*s.texture, u, v, lambda);
+  const RgbaF out = apply_texture_env(s.env_mode, s.texture_base, f, texel, s.env_color);
+  c[0] = out.r;
+  c[1] = out.g;
+  c[2] = out.b;
+  c[3] = out.a;
+  if (secondary != nullptr) {
+    for (int k = 0; k < 3; ++k)
+      c[k] += secondary[k];
+  }
+}
+
+// Texturing a triangle's fragment at pixel (i, j): the level of detail is the one of its
+// 2 x 2 quad, from differences across the quad, as GPUs and llvmpipe take it.
+inline void texture_triangle_fragment(const FragmentState& s, const float* planes, int n,
+                                      bool perspective, float ox, float oy, std::int64_t i,
+                                      std::int64_t j, float (&c)[4]) {
+  const float fx = float(i) + 0.5f - ox, fy = float(j) + 0.5f - oy;
+  float u, v;
+  texcoords_at(s, planes, perspective, fx, fy, u, v);
+  float lambda = -1000;
+  if (s.tex_lod) {
+    const float qx = float(i & ~std::int64_t(1)) + 0.5f - ox;
+    const float qy = float(j & ~std::int64_t(1)) + 0.5f - oy;
+    float u00, v00, u10, v10, u01, v01;
+    texcoords_at(s, planes, perspective, qx, qy, u00, v00);
+    texcoords_at(s, planes, perspective, qx + 1, qy, u10, v10);
+    texcoords_at(s, planes, perspective, qx, qy + 1, u01, v01);
+    lambda = level_of_detail(s, u10 - u00, v10 - v00, u01 - u00, v01 - v00);
+  }
+  float secondary[3];
+  const bool sum = s.secondary;
+  if (sum) {
+    float values[kMaxVaryings];
+    interpolate_planes(planes, n, perspective, fx, fy, values);
+    std::copy(values + 4, values + 7, secondary);
+  }
+  texture_stage(s, u, v, lambda, c, sum ? secondary : nullptr);
 }
 
 inline void to_floats(Rgba8 c, float (&out)[4]) {
@@ -480,6 +550,9 @@ std::uint64_t raster_triangle_general(const FragmentState& s, const Chunk& chunk
       if (s.shade != ShadeModel::flat && n > 0) {
         shade_values(s, planes, n, t.perspective, t.back_facing, fx, fy, c);
       }
+      if (s.texture != nullptr) {
+        texture_triangle_fragment(s, planes, n, t.perspective, t.ox, t.oy, i, j, c);
+      }
       float f = 0;
       if (t.has_fog) {
         f = (fog[3] + fog[4] * fx + fog[5] * fy) / (fog[0] + fog[1] * fx + fog[2] * fy);
@@ -523,6 +596,16 @@ std::uint64_t raster_line_general(const FragmentState& s, const Chunk& chunk, co
   // there).
   const double steps = double(x_major ? std::abs(dx) : std::abs(dy)) / kSubpixelOne;
   std::uint64_t written = 0;
+  // Textured: the level of detail from the change of the texture coordinates per pixel
+  // along the major axis (they do not change across the line).
+  float tex_lambda = -1000;
+  if (s.texture != nullptr && s.tex_lod && l.count > 0 && steps > 0) {
+    const float* ta = attr + s.tex_varying;
+    const float* tb = attr + l.count + s.tex_varying;
+    const float ds = float((tb[0] / tb[3] - ta[0] / ta[3]) / steps);
+    const float dt = float((tb[1] / tb[3] - ta[1] / ta[3]) / steps);
+    tex_lambda = level_of_detail(s, ds, dt, 0, 0);
+  }
   PixelRect wide = clip;
   if (x_major) {
     wide.ymin -= w - 1 - below;
@@ -540,12 +623,18 @@ std::uint64_t raster_line_general(const FragmentState& s, const Chunk& chunk, co
     const float inv = 1.0f / (qa + qb);
     float base[4];
     to_floats(l.flat, base);
+    float vals[kMaxVaryings];
+    for (int k = 0; k < l.count; ++k)
+      vals[k] = (qa * attr[k] + qb * attr[l.count + k]) * inv;
     if (!l.flat_shaded) {
-      float c[8];
-      for (int k = 0; k < l.count; ++k)
-        c[k] = (qa * attr[k] + qb * attr[l.count + k]) * inv;
+      const bool sum = s.secondary && s.texture == nullptr;
       for (int k = 0; k < 4; ++k)
-        base[k] = c[k] + (s.secondary && k < 3 ? c[4 + k] : 0.0f);
+        base[k] = vals[k] + (sum && k < 3 ? vals[4 + k] : 0.0f);
+    }
+    if (s.texture != nullptr) {
+      const float* tc = vals + s.tex_varying;
+      texture_stage(s, tc[0] / tc[3], tc[1] / tc[3], tex_lambda, base,
+                    s.secondary && !l.flat_shaded ? vals + 4 : nullptr);
     }
     const float fog = (qa * l.fog_a + qb * l.fog_b) * inv;
     for (int k = 0; k < w; ++k) {
@@ -617,6 +706,7 @@ std::uint64_t raster_point_general(const FragmentState& s, const PointRecord& p,
         if (coverage <= 0) continue;
       }
       float c[4] = {base[0], base[1], base[2], base[3]};
+      if (s.texture != nullptr) texture_stage(s, p.tex_s, p.tex_t, -1000, c, nullptr);
       const std::size_t at = std::size_t(j) * width + std::size_t(i);
       if (general_fragment(s, at, p.z, c, p.fog, coverage)) ++written;
     }
@@ -697,8 +787,8 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
   constexpr float kToPixels = 1.0f / kSubpixelOne;
   t.ox = float(t.x[0]) * kToPixels;
   t.oy = float(t.y[0]) * kToPixels;
-  const bool needs_planes =
-      state.depth_test || (state.shade != ShadeModel::flat && varying_count > 0);
+  // Flat shading passes varyings only when textured (the texture coordinates).
+  const bool needs_planes = state.depth_test || varying_count > 0;
   if (!needs_planes && tiny_count < 0 &&
       !(state.general && fog != nullptr)) {  // flat without depth: coverage is all there is
     const std::uint32_t index = std::uint32_t(chunk.triangles.size());
@@ -757,7 +847,7 @@ bool setup_triangle(const FragmentState& state, const TileGrid& grid, const Wind
   t.planes = std::uint32_t(chunk.pool.size());
   // A triangle finished here needs its planes only until its fragments are shaded.
   float tiny_planes[3 * (kMaxVaryings + 1)];  // and the plane of 1/w
-  if (state.shade != ShadeModel::flat && varying_count > 0) {
+  if (varying_count > 0) {
     t.perspective = !(v[0]->inv_w == v[1]->inv_w && v[1]->inv_w == v[2]->inv_w);
     t.plane_count = std::uint8_t(varying_count + (t.perspective ? 1 : 0));
     float* out = tiny_planes;
@@ -873,7 +963,7 @@ void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVe
   l.box = intersect(box, state.bounds);
   if (l.box.empty() || !band_meets(chunk, l.box.ymin, l.box.ymax)) return;
   l.attributes = std::uint32_t(chunk.pool.size());
-  if (!l.flat_shaded) {
+  if (varying_count > 0) {  // flat and textured: the texture coordinates
     l.count = std::uint8_t(varying_count);
     chunk.pool.insert(chunk.pool.end(), a.varyings, a.varyings + varying_count);
     chunk.pool.insert(chunk.pool.end(), b.varyings, b.varyings + varying_count);
@@ -884,7 +974,7 @@ void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVe
 }
 
 void setup_point(const FragmentState& state, const TileGrid& grid, float x, float y, float z,
-                 double size, Rgba8 color, Chunk& chunk, float fog) {
+                 double size, Rgba8 color, Chunk& chunk, float fog, const float* texcoord) {
   // GL 1.5 section 3.3: an odd size centres the square on the pixel holding the point, an
   // even size on the nearest pixel corner.
   const std::int64_t w = std::max<std::int64_t>(1, std::llround(size));
@@ -913,6 +1003,10 @@ void setup_point(const FragmentState& state, const TileGrid& grid, float x, floa
   p.fog = fog;
   p.z = z;
   p.color = color;
+  if (texcoord != nullptr) {
+    p.tex_s = texcoord[0] / texcoord[3];
+    p.tex_t = texcoord[1] / texcoord[3];
+  }
   const std::uint32_t index = std::uint32_t(chunk.points.size());
   chunk.points.push_back(p);
   bin(grid, p.square, kPointRecord << 30 | index, chunk);

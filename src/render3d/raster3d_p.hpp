@@ -61,6 +61,16 @@ struct FragmentState {
   bool offset_fill = false;  // GL_POLYGON_OFFSET_FILL with the depth test on
   float offset_factor = 0, offset_units = 0;
   bool point_smooth = false, line_smooth = false, polygon_smooth = false;
+
+  // Texturing (general path): the texture coordinates are varyings tex_varying to
+  // tex_varying + 3 (s, t, r, q).
+  const Texture* texture = nullptr;
+  TextureBase texture_base = TextureBase::rgba;
+  TextureEnvMode env_mode = TextureEnvMode::modulate;
+  RgbaF env_color{0, 0, 0, 0};
+  int tex_varying = 0;
+  bool tex_lod = false;                 // the filters depend on the level of detail
+  float tex_width = 1, tex_height = 1;  // the base level's size, for the level of detail
 };
 
 // GL's minimum resolvable difference of a 24-bit depth buffer (the offset's unit).
@@ -125,6 +135,7 @@ struct PointRecord {
   float z = 0;
   Rgba8 color;
   float fog = 0;                     // general path
+  float tex_s = 0, tex_t = 0;        // textured: the point's texture coordinates (divided)
   float cx = 0, cy = 0, radius = 0;  // smooth points: the disc
 };
 
@@ -240,7 +251,8 @@ void setup_line(const FragmentState& state, const TileGrid& grid, const WindowVe
                 const WindowVertex& b, int varying_count, double width, bool flat_shaded,
                 Rgba8 flat, Chunk& chunk, const LineExtras& extras = {});
 void setup_point(const FragmentState& state, const TileGrid& grid, float x, float y, float z,
-                 double size, Rgba8 color, Chunk& chunk, float fog = 0);
+                 double size, Rgba8 color, Chunk& chunk, float fog = 0,
+                 const float* texcoord = nullptr);
 
 // Rasterizes every record of `chunk` binned to `tile`, in order, inside the tile.
 // Returns the number of fragments written.

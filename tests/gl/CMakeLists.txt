@@ -67,6 +67,7 @@ set(GL_CORPUS_PROGRAMS
   scene_graph
   scissor
   shading_flat_smooth
+  texture_mipmap_plane
   vertex_arrays
   vertex_variants
   viewport_depth_range

@@ -154,6 +154,37 @@ class Context {
               GLfloat ymove, const GLubyte* bitmap);
   void PixelStore(GLenum pname, GLint param);
 
+  // -- Textures ---------------------------------------------------------------------------
+  // glTexImage1D (height 1) and glTexImage2D; widths and heights include the border.
+  // Sizes need not be powers of two. Images are unpacked with the pixel-store state;
+  // internal formats of more than 8 bits a component are stored with 8.
+  void TexImage(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
+                GLint border, GLenum format, GLenum type, const void* pixels);
+  void TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                   GLsizei height, GLenum format, GLenum type, const void* pixels);
+  void CopyTexImage(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                    GLsizei width, GLsizei height, GLint border);
+  void CopyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                       GLsizei width, GLsizei height);
+  void GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels);
+  // `params` holds 4 values for GL_TEXTURE_BORDER_COLOR, else 1 (enums as their values).
+  void TexParameter(GLenum target, GLenum pname, const GLfloat* params);
+  void TexParameter(GLenum target, GLenum pname, GLfloat param);
+  void GetTexParameter(GLenum target, GLenum pname, GLfloat* params);
+  void GetTexLevelParameter(GLenum target, GLint level, GLenum pname, GLfloat* params);
+  void TexEnv(GLenum target, GLenum pname, const GLfloat* params);  // 4 for the colour
+  void TexEnv(GLenum target, GLenum pname, GLfloat param);
+  void GetTexEnv(GLenum target, GLenum pname, GLfloat* params);
+  void TexGen(GLenum coord, GLenum pname, const GLdouble* params);  // 4 for the planes
+  void TexGen(GLenum coord, GLenum pname, GLdouble param);
+  void GetTexGen(GLenum coord, GLenum pname, GLdouble* params);
+  void GenTextures(GLsizei n, GLuint* textures);
+  void DeleteTextures(GLsizei n, const GLuint* textures);
+  void BindTexture(GLenum target, GLuint texture);
+  GLboolean IsTexture(GLuint texture);
+  void PrioritizeTextures(GLsizei n, const GLuint* textures, const GLfloat* priorities);
+  GLboolean AreTexturesResident(GLsizei n, const GLuint* textures, GLboolean* residences);
+
   // -- Display lists ----------------------------------------------------------------------
   GLuint GenLists(GLsizei range);
   void NewList(GLuint list, GLenum mode);

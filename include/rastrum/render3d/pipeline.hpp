@@ -28,6 +28,7 @@
 #include "rastrum/core/result.hpp"
 #include "rastrum/core/vec.hpp"
 #include "rastrum/render3d/lighting.hpp"
+#include "rastrum/render3d/texture.hpp"
 #include "rastrum/render3d/transform3d.hpp"
 
 namespace rastrum::render3d {
@@ -236,6 +237,12 @@ struct RenderState {
   RgbaF current_color{1, 1, 1, 1};
   Vec3d current_normal{0, 0, 1};
   Vec4 current_texcoord{0, 0, 0, 1};
+
+  // Texturing (GL 1.3 section 3.8): texture coordinates from the arrays, the current
+  // value or glTexGen, times the texture matrix, interpolated with perspective; the
+  // texel's colour is combined with the fragment's by the environment before the
+  // secondary colour is added and before fog.
+  TextureUnitState texture;
 
   void set_viewport_to(int width, int height) { viewport = {0, 0, double(width), double(height)}; }
 };
