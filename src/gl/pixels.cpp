@@ -320,4 +320,123 @@ void pack_color_image(const PixelStoreModes& modes, int width, int height, GLenu
   }
 }
 
+namespace {
+
+// The largest raw value of component c of `type` (0 for floats).
+double raw_max(GLenum type, int c) {
+  Field fields[4];
+  if (packed_fields(type, fields) != 0) return double((1u << fields[c].bits) - 1);
+  const TypeInfo ti = type_info(type);
+  if (ti.is_float) return 0;
+  const int bits = 8 * ti.bytes - (ti.is_signed ? 1 : 0);
+  return std::ldexp(1.0, bits) - 1;
+}
+
+}  // namespace
+
+bool is_float_type(GLenum type) {
+  return type_info(type).is_float;
+}
+
+double raw_to_unit(GLenum type, int c, double raw) {
+  const TypeInfo ti = type_info(type);
+  if (ti.is_float) return raw;
+  if (ti.packed != 0 || !ti.is_signed) return raw / raw_max(type, c);
+  return (2 * raw + 1) / (2 * raw_max(type, c) + 1);
+}
+
+double unit_to_raw(GLenum type, int c, double unit) {
+  const TypeInfo ti = type_info(type);
+  if (ti.is_float) return unit;
+  const double max = raw_max(type, c);
+  if (ti.packed != 0 || !ti.is_signed) return std::round(std::clamp(unit, 0.0, 1.0) * max);
+  return std::round((std::clamp(unit, -1.0, 1.0) * (2 * max + 1) - 1) / 2);
+}
+
+std::vector<double> read_raw_components(const PixelStoreModes& modes, int width, int height,
+                                        GLenum format, GLenum type, const void* data) {
+  const int n = color_format_components(format);
+  std::vector<double> out(std::size_t(width) * std::size_t(height) * std::size_t(n), 0.0);
+  const TypeInfo ti = type_info(type);
+  const Layout l = layout_of(modes, width, format, type);
+  const bool swap = modes.swap_bytes && ti.bytes > 1;
+  const auto* base = static_cast<const unsigned char*>(data) + l.start;
+  Field fields[4];
+  const int packed = packed_fields(type, fields);
+  std::size_t k = 0;
+  for (int j = 0; j < height; ++j) {
+    const unsigned char* row = base + std::size_t(j) * l.row_bytes;
+    for (int i = 0; i < width; ++i) {
+      const unsigned char* group = row + std::size_t(i) * l.group_bytes;
+      if (packed != 0) {
+        const std::uint32_t raw = read_element(group, ti.bytes, swap);
+        for (int c = 0; c < n; ++c) {
+          const std::uint32_t mask = (std::uint32_t(1) << fields[c].bits) - 1;
+          out[k++] = double((raw >> fields[c].shift) & mask);
+        }
+        continue;
+      }
+      for (int c = 0; c < n; ++c) {
+        const std::uint32_t raw =
+            read_element(group + std::size_t(c) * std::size_t(ti.bytes), ti.bytes, swap);
+        if (ti.is_float) {
+          float f;
+          std::memcpy(&f, &raw, 4);
+          out[k++] = f;
+        } else if (ti.is_signed) {
+          const int bits = 8 * ti.bytes;
+          std::int64_t v = raw;
+          if (raw & (std::uint32_t(1) << (bits - 1))) v -= std::int64_t(1) << bits;
+          out[k++] = double(v);
+        } else {
+          out[k++] = double(raw);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+void write_raw_components(const PixelStoreModes& modes, int width, int height, GLenum format,
+                          GLenum type, const double* raw, void* data) {
+  const int n = color_format_components(format);
+  const TypeInfo ti = type_info(type);
+  const Layout l = layout_of(modes, width, format, type);
+  const bool swap = modes.swap_bytes && ti.bytes > 1;
+  auto* base = static_cast<unsigned char*>(data) + l.start;
+  Field fields[4];
+  const int packed = packed_fields(type, fields);
+  std::size_t k = 0;
+  for (int j = 0; j < height; ++j) {
+    unsigned char* row = base + std::size_t(j) * l.row_bytes;
+    for (int i = 0; i < width; ++i) {
+      unsigned char* group = row + std::size_t(i) * l.group_bytes;
+      if (packed != 0) {
+        std::uint32_t word = 0;
+        for (int c = 0; c < n; ++c) {
+          const std::uint32_t mask = (std::uint32_t(1) << fields[c].bits) - 1;
+          word |= (std::uint32_t(std::llround(std::clamp(raw[k++], 0.0, double(mask)))) & mask)
+                  << fields[c].shift;
+        }
+        write_element(group, ti.bytes, swap, word);
+        continue;
+      }
+      for (int c = 0; c < n; ++c) {
+        const double v = raw[k++];
+        std::uint32_t word;
+        if (ti.is_float) {
+          const float f = float(v);
+          std::memcpy(&word, &f, 4);
+        } else {
+          const double lo = ti.is_signed ? -std::ldexp(1.0, 8 * ti.bytes - 1) : 0.0;
+          const double hi = ti.is_signed ? std::ldexp(1.0, 8 * ti.bytes - 1) - 1
+                                         : std::ldexp(1.0, 8 * ti.bytes) - 1;
+          word = std::uint32_t(std::int64_t(std::llround(std::clamp(v, lo, hi))));
+        }
+        write_element(group + std::size_t(c) * std::size_t(ti.bytes), ti.bytes, swap, word);
+      }
+    }
+  }
+}
+
 }  // namespace rastrum::gl

@@ -16,6 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "gl/pixels_p.hpp"
 #include "rastrum/gl/context.hpp"
 #include "rastrum/render3d/matrix_stack.hpp"
 #include "rastrum/render3d/pipeline.hpp"
@@ -37,11 +38,6 @@ struct RasterPosition {
   RgbaF color{1, 1, 1, 1};
   double distance = 0;
   render3d::Vec4 texcoord{0, 0, 0, 1};
-};
-
-struct PixelStoreModes {
-  bool swap_bytes = false, lsb_first = false;
-  GLint row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4;
 };
 
 // Texturing state glPushAttrib(GL_TEXTURE_BIT) saves beside rs.texture (environment and

@@ -67,7 +67,14 @@ set(GL_CORPUS_PROGRAMS
   scene_graph
   scissor
   shading_flat_smooth
+  texgen_sphere_map
+  texture_1d_texgen
+  texture_border_texels
+  texture_copy_subimage
+  texture_env_modes
+  texture_glu_mipmaps
   texture_mipmap_plane
+  texture_wrap_modes
   vertex_arrays
   vertex_variants
   viewport_depth_range

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs every corpus program through the rastrum build and the Mesa build, compares their
 # frames with gl_image_compare and prints one line per program. Fails when a program
-# crashes, writes fewer frames than asked, or has more unexplained pixels than
-# tolerances.txt allows.
+# crashes, writes fewer frames than asked, prints other text than the Mesa build (standard
+# output only), or has more unexplained pixels than tolerances.txt allows.
 #
 # run_corpus.sh --programs "a;b;..." --rastrum DIR --mesa DIR --compare EXE
 #               --tolerances FILE --work DIR [--only NAME]
@@ -38,7 +38,7 @@ run_one() {  # run_one BINARY OUTDIR FRAMES LOG
   rm -f "$2"/frame-*.png
   (cd "$2" && RASTRUM_GLUT_FRAMES="$3" RASTRUM_GLUT_WRITE=all \
      RASTRUM_GLUT_OUTPUT="$2/frame-%04d.png" RASTRUM_GLUT_STEP_MS=$step_ms \
-     RASTRUM_GLUT_THREADS=1 LP_NUM_THREADS=1 timeout 60 "$1" >"$4" 2>&1)
+     RASTRUM_GLUT_THREADS=1 LP_NUM_THREADS=1 timeout 60 "$1" >"$4" 2>"$4.err")
 }
 
 mkdir -p "$work"
@@ -95,6 +95,12 @@ for name in "${names[@]}"; do
         esac
       done
     done
+  fi
+  # What a program prints (a feedback or selection buffer, queried state) must be the
+  # same text from both builds.
+  if [ "$status" = ok ] && ! cmp -s "$dir/rastrum.log" "$dir/mesa.log"; then
+    status="FAIL: printed output differs"
+    diff "$dir/mesa.log" "$dir/rastrum.log" | head -n 20 | sed 's/^/    /'
   fi
   if [ "$status" = ok ] && [ "$unexplained" -gt "$allowed" ]; then
     status="FAIL: $unexplained unexplained pixels, tolerance $allowed"

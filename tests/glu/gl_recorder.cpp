@@ -125,4 +125,30 @@ void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble
   add("ortho", {l, r, b, t, n, f});
 }
 
+// Pixel-store queries answer GL's initial state; texture images are recorded with their
+// sizes, and a proxy level reports the width it was given (every size fits).
+void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
+  params[0] = pname == GL_UNPACK_ALIGNMENT || pname == GL_PACK_ALIGNMENT ? 4 : 0;
+}
+void GLAPIENTRY glPixelStorei(GLenum pname, GLint param) {
+  add("pixelstore", {double(pname), double(param)});
+}
+static GLint proxy_width = 0;
+void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint internal, GLsizei width,
+                             GLint border, GLenum format, GLenum type, const void*) {
+  if (target == GL_PROXY_TEXTURE_1D) proxy_width = width;
+  add("teximage1d", {double(target), double(level), double(internal), double(width),
+                     double(border), double(format), double(type)});
+}
+void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internal, GLsizei width,
+                             GLsizei height, GLint border, GLenum format, GLenum type,
+                             const void*) {
+  if (target == GL_PROXY_TEXTURE_2D) proxy_width = width;
+  add("teximage2d", {double(target), double(level), double(internal), double(width),
+                     double(height), double(border), double(format), double(type)});
+}
+void GLAPIENTRY glGetTexLevelParameteriv(GLenum, GLint, GLenum, GLint* params) {
+  params[0] = proxy_width;
+}
+
 }  // extern "C"

@@ -251,6 +251,26 @@ RASTRUM_GLU_API const GLubyte* GLAPIENTRY gluGetString(GLenum name);
 RASTRUM_GLU_API GLboolean GLAPIENTRY gluCheckExtension(const GLubyte* extName,
                                                        const GLubyte* extString);
 
+/* Images and mipmaps: gluScaleImage reads with GL's unpack modes and writes with its pack
+ * modes; the builders round sizes to powers of two the GL accepts and halve down to 1 x 1. */
+RASTRUM_GLU_API GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn,
+                                               GLenum typeIn, const void* dataIn, GLsizei wOut,
+                                               GLsizei hOut, GLenum typeOut, GLvoid* dataOut);
+RASTRUM_GLU_API GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat,
+                                                   GLsizei width, GLenum format, GLenum type,
+                                                   const void* data);
+RASTRUM_GLU_API GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat,
+                                                   GLsizei width, GLsizei height, GLenum format,
+                                                   GLenum type, const void* data);
+RASTRUM_GLU_API GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internalFormat,
+                                                        GLsizei width, GLenum format, GLenum type,
+                                                        GLint level, GLint base, GLint max,
+                                                        const void* data);
+RASTRUM_GLU_API GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat,
+                                                        GLsizei width, GLsizei height,
+                                                        GLenum format, GLenum type, GLint level,
+                                                        GLint base, GLint max, const void* data);
+
 /* Quadrics. */
 RASTRUM_GLU_API GLUquadric* GLAPIENTRY gluNewQuadric(void);
 RASTRUM_GLU_API void GLAPIENTRY gluDeleteQuadric(GLUquadric* quad);
