@@ -6,5 +6,6 @@ rastrum_module(gl
     context_state.cpp
     context_lists.cpp
     context_query.cpp
+    context_eval.cpp
   DEPS rastrum_render3d)
 target_include_directories(rastrum_gl PRIVATE ${PROJECT_SOURCE_DIR}/include/rastrum-gl)

@@ -220,6 +220,7 @@ bool* capability_flag(Context::State& s, GLenum cap) {
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + 6) {
     return &v.clip_enabled[cap - GL_CLIP_PLANE0];
   }
+  if (bool* map = eval_capability_flag(v, cap)) return map;
   switch (cap) {
     case GL_LIGHTING:
       return &rs.lighting;
@@ -428,14 +429,18 @@ void Context::Vertex(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
   // Outside glBegin/glEnd a vertex does nothing (GL leaves it undefined).
   if (!s.inside_begin_end) return;
   const render3d::RenderState& rs = s.server.rs;
-  s.positions.insert(s.positions.end(), {x, y, z, w});
-  s.normals.insert(s.normals.end(), {float(rs.current_normal.x), float(rs.current_normal.y),
-                                     float(rs.current_normal.z)});
-  s.colors.insert(s.colors.end(),
-                  {rs.current_color.r, rs.current_color.g, rs.current_color.b, rs.current_color.a});
+  const float position[4] = {x, y, z, w};
+  append_vertex(s, position, rs.current_normal, rs.current_color, rs.current_texcoord);
+}
+
+void append_vertex(Context::State& s, const float position[4], const Vec3d& normal,
+                   const RgbaF& color, const render3d::Vec4& texcoord) {
+  const render3d::RenderState& rs = s.server.rs;
+  s.positions.insert(s.positions.end(), {position[0], position[1], position[2], position[3]});
+  s.normals.insert(s.normals.end(), {float(normal.x), float(normal.y), float(normal.z)});
+  s.colors.insert(s.colors.end(), {color.r, color.g, color.b, color.a});
   s.texcoords.insert(s.texcoords.end(),
-                     {float(rs.current_texcoord.x), float(rs.current_texcoord.y),
-                      float(rs.current_texcoord.z), float(rs.current_texcoord.w)});
+                     {float(texcoord.x), float(texcoord.y), float(texcoord.z), float(texcoord.w)});
   s.edge_flags.push_back(s.server.edge_flag ? 1 : 0);
   if (s.material_per_vertex) {
     s.vertex_front.push_back(rs.light.front);

@@ -236,6 +236,17 @@ std::optional<Value> query(Context::State& s, GLenum pname) {
       return ints({double(kMaxClientAttribStackDepth)});
     case GL_CLIENT_ATTRIB_STACK_DEPTH:
       return ints({double(s.client_attrib_stack.size())});
+    // Evaluators.
+    case GL_MAX_EVAL_ORDER:
+      return ints({double(kMaxEvalOrder)});
+    case GL_MAP1_GRID_DOMAIN:
+      return reals({v.eval.grid1_u1, v.eval.grid1_u2});
+    case GL_MAP1_GRID_SEGMENTS:
+      return ints({double(v.eval.grid1_n)});
+    case GL_MAP2_GRID_DOMAIN:
+      return reals({v.eval.grid2_u1, v.eval.grid2_u2, v.eval.grid2_v1, v.eval.grid2_v2});
+    case GL_MAP2_GRID_SEGMENTS:
+      return ints({double(v.eval.grid2_nu), double(v.eval.grid2_nv)});
     case GL_RED_BITS:
     case GL_GREEN_BITS:
     case GL_BLUE_BITS:
@@ -518,6 +529,12 @@ void restore_groups(GLbitfield mask, const Server& from, Server& to) {
     to.texture_1d = from.texture_1d;
     to.texture_2d = from.texture_2d;
     to.texture_gen = from.texture_gen;
+    to.eval.map1_enabled = from.eval.map1_enabled;
+    to.eval.map2_enabled = from.eval.map2_enabled;
+  }
+  if (mask & GL_EVAL_BIT) {
+    to.eval = from.eval;
+    to.auto_normal = from.auto_normal;
   }
   if (mask & GL_COLOR_BUFFER_BIT) {
     t.alpha_test = f.alpha_test;

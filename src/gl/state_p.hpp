@@ -16,6 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "gl/eval_p.hpp"
 #include "rastrum/gl/context.hpp"
 #include "rastrum/render3d/matrix_stack.hpp"
 #include "rastrum/render3d/pipeline.hpp"
@@ -72,6 +73,8 @@ struct Server {
   GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO, blend_src_alpha = GL_ONE,
          blend_dst_alpha = GL_ZERO, blend_equation = GL_FUNC_ADD;
   GLenum fog_mode = GL_EXP;
+  // Evaluators: map enables and grids (GL_EVAL_BIT; AUTO_NORMAL is auto_normal above).
+  EvalAttribs eval;
 };
 
 struct ClientArray {
@@ -132,6 +135,9 @@ struct Context::State {
   std::vector<AttribEntry> attrib_stack;
   std::vector<ClientAttribEntry> client_attrib_stack;
 
+  // Evaluators: the maps of glMap1 and glMap2 (context_eval.cpp).
+  EvalMaps eval_maps;
+
   explicit State(render3d::Framebuffer fb) : framebuffer(std::move(fb)) {}
 
   void set_error(GLenum e) {
@@ -171,6 +177,14 @@ std::optional<render3d::Primitive> primitive_from(GLenum e);
 bool* capability_flag(Context::State& s, GLenum cap);
 // The client array glEnableClientState names, or null.
 ClientArray* client_array_of(Context::State& s, GLenum array);
+
+// Adds one vertex to the current glBegin/glEnd with the attributes given (glVertex passes
+// the current ones, the evaluators their evaluated ones).
+void append_vertex(Context::State& s, const float position[4], const Vec3d& normal,
+                   const RgbaF& color, const render3d::Vec4& texcoord);
+
+// Evaluators: the enable flag of a GL_MAP1_* or GL_MAP2_* target, or null.
+bool* eval_capability_flag(Server& v, GLenum cap);
 
 // Lights the vertices of the current glBegin/glEnd with their own materials and turns
 // their colours into the lit ones (used when glMaterial was called inside).

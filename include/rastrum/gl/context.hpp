@@ -175,6 +175,32 @@ class Context {
   void DrawArrays(GLenum mode, GLint first, GLsizei count);
   void DrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices);
 
+  // -- Evaluators ---------------------------------------------------------------------------
+  // GL 1.5 section 5.1. Control points are read with the strides given (counted in values)
+  // and copied; float points and domains are widened to double exactly. The enables are
+  // Enable(GL_MAP1_VERTEX_3) and the like, and Enable(GL_AUTO_NORMAL).
+  void Map1(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order,
+            const GLfloat* points);
+  void Map1(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order,
+            const GLdouble* points);
+  void Map2(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1,
+            GLdouble v2, GLint vstride, GLint vorder, const GLfloat* points);
+  void Map2(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1,
+            GLdouble v2, GLint vstride, GLint vorder, const GLdouble* points);
+  // GL_COEFF (two-dimensional points with the u index varying fastest), GL_ORDER or
+  // GL_DOMAIN; integers are rounded to the nearest.
+  void GetMap(GLenum target, GLenum query, GLdouble* v);
+  void GetMap(GLenum target, GLenum query, GLfloat* v);
+  void GetMap(GLenum target, GLenum query, GLint* v);
+  void EvalCoord1(GLdouble u);
+  void EvalCoord2(GLdouble u, GLdouble v);
+  void MapGrid1(GLint un, GLdouble u1, GLdouble u2);
+  void MapGrid2(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2);
+  void EvalMesh1(GLenum mode, GLint i1, GLint i2);
+  void EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+  void EvalPoint1(GLint i);
+  void EvalPoint2(GLint i, GLint j);
+
   // -- Attribute stacks -------------------------------------------------------------------
   void PushAttrib(GLbitfield mask);
   void PopAttrib();
