@@ -466,11 +466,19 @@ void Context::EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
   const EvalAttribs e = s.server.eval;
   auto u_at = [&](long long i) { return grid_value(i, e.grid2_nu, e.grid2_u1, e.grid2_u2); };
   auto v_at = [&](long long j) { return grid_value(j, e.grid2_nv, e.grid2_v1, e.grid2_v2); };
+  // The loops of GL 1.5 section 5.1, in its order. A row of GL_FILL is a quad strip; how
+  // a quad splits into triangles is the implementation's choice, and with smooth shading
+  // and filled polygons a triangle strip through the same vertices draws exactly such a
+  // split, along the diagonal Mesa takes. Flat shading (whose colour a quad takes from its
+  // last vertex) and outlined polygons (which show no diagonal) keep the quad strip.
+  const render3d::RenderState& rs = s.server.rs;
+  const bool triangles = rs.shade_model == render3d::ShadeModel::smooth &&
+                         rs.polygon_mode_front == render3d::PolygonMode::fill &&
+                         rs.polygon_mode_back == render3d::PolygonMode::fill;
   InternalCommands internal(s);
-  // The loops of GL 1.5 section 5.1, in its order.
   if (mode == GL_FILL) {
     for (long long j = j1; j < j2; ++j) {
-      Begin(GL_QUAD_STRIP);
+      Begin(triangles ? GL_TRIANGLE_STRIP : GL_QUAD_STRIP);
       for (long long i = i1; i <= i2; ++i) {
         eval_coord(s, 2, u_at(i), v_at(j));
         eval_coord(s, 2, u_at(i), v_at(j + 1));

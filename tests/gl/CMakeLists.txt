@@ -19,6 +19,8 @@ rastrum_test(gl_image_compare_tests SOURCES tools/image_compare_test.cpp
 # One entry per program in programs/<name>.c; tolerances.txt names each of them.
 set(GL_CORPUS_PROGRAMS
   alpha_test
+  bezier_curve
+  bezier_mesh
   blend_additive
   blend_transparency
   call_lists_types

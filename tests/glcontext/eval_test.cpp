@@ -695,7 +695,7 @@ std::vector<std::uint8_t> surface_frame(Draw draw, bool lit) {
 
 TEST(GlEval, EvalMesh2IsTheSpecificationsLoopsOfEvalCoord2) {
   Rng rng{507};
-  for (int trial = 0; trial < 24; ++trial) {
+  for (int trial = 0; trial < 36; ++trial) {
     const GLenum mode = trial % 3 == 0 ? GL_FILL : trial % 3 == 1 ? GL_LINE : GL_POINT;
     const bool lit = trial % 2 == 0;
     const int nu = 3 + int(rng.below(10)), nv = 3 + int(rng.below(10));
@@ -703,16 +703,26 @@ TEST(GlEval, EvalMesh2IsTheSpecificationsLoopsOfEvalCoord2) {
     const double v1 = rng.uniform(-0.2, 0.3), v2 = rng.uniform(0.7, 1.2);
     const int i1 = int(rng.below(2)), i2 = nu - int(rng.below(2));
     const int j1 = int(rng.below(2)), j2 = nv - int(rng.below(2));
+    // 0: smooth and filled, 1: flat, 2: polygons outlined.
+    const int variant = (trial / 3) % 3;
+    auto style = [&](Context& c) {
+      if (variant == 1) c.ShadeModel(GL_FLAT);
+      if (variant == 2) c.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    };
     auto mesh = [&](Context& c) {
+      style(c);
       c.MapGrid2(nu, u1, u2, nv, v1, v2);
       c.EvalMesh2(mode, i1, i2, j1, j2);
     };
     auto u_at = [&](int i) { return i == nu ? u2 : i * ((u2 - u1) / nu) + u1; };
     auto v_at = [&](int j) { return j == nv ? v2 : j * ((v2 - v1) / nv) + v1; };
     auto loops = [&](Context& c) {
+      style(c);
       if (mode == GL_FILL) {
         for (int j = j1; j < j2; ++j) {
-          c.Begin(GL_QUAD_STRIP);
+          // Smooth filled quads split as a triangle strip does, flat or outlined ones stay
+          // quads.
+          c.Begin(variant == 0 ? GL_TRIANGLE_STRIP : GL_QUAD_STRIP);
           for (int i = i1; i <= i2; ++i) {
             c.EvalCoord2(u_at(i), v_at(j));
             c.EvalCoord2(u_at(i), v_at(j + 1));
@@ -742,6 +752,7 @@ TEST(GlEval, EvalMesh2IsTheSpecificationsLoopsOfEvalCoord2) {
     };
     // glEvalPoint2 is glEvalCoord2 at the grid value.
     auto points = [&](Context& c) {
+      style(c);
       c.MapGrid2(nu, u1, u2, nv, v1, v2);
       c.Begin(GL_POINTS);
       for (int j = j1; j <= j2; ++j)
