@@ -22,12 +22,14 @@ static void control_points(const GLfloat* p, int n, int stride) {
   int i;
   glColor3f(0.45f, 0.45f, 0.45f);
   glBegin(GL_LINE_STRIP);
-  for (i = 0; i < n; ++i) glVertex3fv(p + i * stride);
+  for (i = 0; i < n; ++i)
+    glVertex3fv(p + i * stride);
   glEnd();
   glPointSize(5.0f);
   glColor3f(1.0f, 1.0f, 0.0f);
   glBegin(GL_POINTS);
-  for (i = 0; i < n; ++i) glVertex3fv(p + i * stride);
+  for (i = 0; i < n; ++i)
+    glVertex3fv(p + i * stride);
   glEnd();
   glPointSize(1.0f);
 }
@@ -57,7 +59,8 @@ static void display(void) {
   glMap1f(GL_MAP1_VERTEX_3, 1.0f, 0.0f, 3, 4, &cubic[0][0]);
   glColor3f(0.3f, 0.9f, 1.0f);
   glBegin(GL_LINE_STRIP);
-  for (i = 0; i <= 30; ++i) glEvalCoord1f((GLfloat)i / 30.0f);
+  for (i = 0; i <= 30; ++i)
+    glEvalCoord1f((GLfloat)i / 30.0f);
   glEnd();
   glPointSize(3.0f);
   glColor3f(1.0f, 0.5f, 0.0f);
@@ -86,7 +89,8 @@ static void display(void) {
   glEvalMesh1(GL_LINE, 0, 16);
   glColor3f(0.6f, 1.0f, 0.3f);
   glBegin(GL_POINTS);
-  for (i = 0; i <= 8; ++i) glEvalPoint1(i);
+  for (i = 0; i <= 8; ++i)
+    glEvalPoint1(i);
   glEnd();
   glDisable(GL_MAP1_VERTEX_4);
   glutSwapBuffers();

@@ -82,7 +82,9 @@ static void display(void) {
   glutSwapBuffers();
 }
 
-static void idle(void) { glutPostRedisplay(); }
+static void idle(void) {
+  glutPostRedisplay();
+}
 
 static void reshape(int w, int h) {
   glViewport(0, 0, w, h);
