@@ -200,6 +200,18 @@ EvalVertex evaluate_vertex(const EvalAttribs& attribs, bool auto_normal_enabled,
 
 namespace {
 
+// The most vertices one glEvalMesh may send (a 4096 x 4096 grid): a mesh past it would
+// take gigabytes and minutes, and is refused with GL_OUT_OF_MEMORY instead.
+constexpr long long kMaxMeshVertices = 1LL << 24;
+
+// The vertices of a mesh over index ranges [i1, i2] x [j1, j2] (empty ones count 0), in
+// double so that the product of two 32-bit ranges cannot overflow.
+double mesh_vertices(long long i1, long long i2, long long j1, long long j2) {
+  const double ni = std::max(0.0, double(i2) - double(i1) + 1);
+  const double nj = std::max(0.0, double(j2) - double(j1) + 1);
+  return ni * nj;
+}
+
 // While alive, the commands an evaluator issues itself (glBegin, glEvalCoord, glEnd) are
 // executed and not compiled: the evaluator command was compiled already. Recording is off
 // whenever a list executes, which is what this borrows.
@@ -447,6 +459,9 @@ void Context::EvalMesh1(GLenum mode, GLint i1, GLint i2) {
   if (record(s, [=](Context& c) { c.EvalMesh1(mode, i1, i2); })) return;
   if (s.refuse_inside_begin_end()) return;
   if (mode != GL_POINT && mode != GL_LINE) return s.set_error(GL_INVALID_ENUM);
+  if (mesh_vertices(i1, i2, 0, 0) > double(kMaxMeshVertices)) {
+    return s.set_error(GL_OUT_OF_MEMORY);
+  }
   const EvalAttribs e = s.server.eval;
   InternalCommands internal(s);
   Begin(mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP);
@@ -462,6 +477,13 @@ void Context::EvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
   if (s.refuse_inside_begin_end()) return;
   if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) {
     return s.set_error(GL_INVALID_ENUM);
+  }
+  // GL_LINE sends every grid point twice, GL_FILL each row but the last twice.
+  const double sent = mode == GL_POINT  ? mesh_vertices(i1, i2, j1, j2)
+                      : mode == GL_LINE ? 2 * mesh_vertices(i1, i2, j1, j2)
+                                        : 2 * mesh_vertices(i1, i2, j1, (long long)j2 - 1);
+  if (sent > double(kMaxMeshVertices)) {
+    return s.set_error(GL_OUT_OF_MEMORY);
   }
   const EvalAttribs e = s.server.eval;
   auto u_at = [&](long long i) { return grid_value(i, e.grid2_nu, e.grid2_u1, e.grid2_u2); };

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <climits>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "gl/eval_p.hpp"
@@ -566,11 +568,51 @@ TEST(GlEval, EveryErrorTheSpecificationNames) {
   GLint grid = 0;
   c->GetIntegerv(GL_MAP1_GRID_SEGMENTS, &grid);
   EXPECT_EQ(grid, 5);
-  // Degenerate but valid: huge, empty and reversed index ranges draw nothing and crash not.
+  // Degenerate but valid: empty and reversed index ranges draw nothing.
   c->EvalMesh1(GL_LINE, 3, 1);
   c->EvalMesh2(GL_FILL, 2, 1, 5, 4);
   c->EvalMesh2(GL_LINE, 0, -1, 0, -1);
+  c->EvalMesh2(GL_FILL, INT_MIN, INT_MAX, 3, 3);  // one row: no quad
+  c->EvalMesh2(GL_FILL, INT_MIN, INT_MAX, INT_MIN, INT_MIN);
   expect(GL_NO_ERROR, "empty meshes");
+  // Meshes of more than 2^24 vertices are refused rather than taking gigabytes.
+  c->EvalMesh1(GL_POINT, INT_MIN, INT_MAX);
+  expect(GL_OUT_OF_MEMORY, "a mesh of 2^32 points");
+  c->EvalMesh2(GL_LINE, 0, 1 << 20, 0, 1 << 20);
+  expect(GL_OUT_OF_MEMORY, "a mesh of 2^40 points");
+  c->EvalMesh2(GL_FILL, INT_MIN, INT_MAX, INT_MIN, INT_MAX);
+  expect(GL_OUT_OF_MEMORY, "a mesh of 2^64 points");
+  c->EvalMesh1(GL_POINT, 0, (1 << 24) - 1);  // exactly the most, with no vertex map: quick
+  expect(GL_NO_ERROR, "a mesh of 2^24 points");
+}
+
+// NaN and infinite control points, domains and grids draw what they draw and never fail.
+TEST(GlEval, NonFiniteInputsAreHarmless) {
+  auto c = make();
+  pixel_projection(*c, 64, 64);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double pts[4][4] = {{1, 2, 0, 1}, {nan, 3, 0, 1}, {inf, -inf, 0, 0}, {60, 60, 0, 1}};
+  c->Map1(GL_MAP1_VERTEX_4, 0.0, 1.0, 4, 4, &pts[0][0]);
+  c->Map2(GL_MAP2_VERTEX_4, -inf, inf, 4, 2, nan, 1.0, 8, 2, &pts[0][0]);
+  c->Enable(GL_MAP1_VERTEX_4);
+  c->Enable(GL_MAP2_VERTEX_4);
+  c->Enable(GL_AUTO_NORMAL);
+  c->Enable(GL_LIGHTING);
+  for (double a : {0.0, nan, inf, -inf}) {
+    c->MapGrid1(8, a, 1.0);
+    c->MapGrid2(8, a, 1.0, 8, 0.0, a);
+    c->EvalMesh1(GL_LINE, 0, 8);
+    c->EvalMesh2(GL_FILL, 0, 8, 0, 8);
+    c->EvalMesh2(GL_LINE, 0, 8, 0, 8);
+    c->Begin(GL_TRIANGLES);
+    c->EvalCoord1(a);
+    c->EvalCoord2(a, 0.5);
+    c->EvalCoord2(0.5, a);
+    c->End();
+  }
+  (void)bytes_of(*c);
+  EXPECT_EQ(c->GetError(), GLenum(GL_NO_ERROR));
 }
 
 // A cubic's control points on integers and parameters that are multiples of 1/8 keep
