@@ -292,6 +292,43 @@ TEST(GlEval, AutomaticNormalsAreTheCrossProductOfThePartialDerivatives) {
   EXPECT_GT(checked, 2500);
 }
 
+// A rational quadratic with the middle weight cos(theta / 2) is an exact circular arc of
+// angle theta: every evaluated point, divided by w, lies on the circle.
+TEST(GlEval, RationalMapsDrawExactCircularArcs) {
+  Rng rng{508};
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double r = rng.uniform(0.1, 10), theta = rng.uniform(0.1, 3.0);
+    const double cx = rng.uniform(-5, 5), cy = rng.uniform(-5, 5);
+    const double w = std::cos(theta / 2);
+    // End points at angles 0 and theta; the corner where their tangents meet.
+    const double corner = r / w;
+    EvalMaps maps;
+    EvalMap& m = maps.map1[gl::kEvalVertex4];
+    m.uorder = 3;
+    m.points = {cx + r,
+                cy,
+                0,
+                1,
+                w * (cx + corner * std::cos(theta / 2)),
+                w * (cy + corner * std::sin(theta / 2)),
+                0,
+                w,
+                cx + r * std::cos(theta),
+                cy + r * std::sin(theta),
+                0,
+                1};
+    EvalAttribs a;
+    a.map1_enabled[gl::kEvalVertex4] = true;
+    const double u = rng.uniform(0, 1);
+    const auto e =
+        gl::evaluate_vertex(a, false, maps, 1, u, 0, {0, 0, 1}, {1, 1, 1, 1}, {0, 0, 0, 1});
+    const double x = double(e.position[0]) / e.position[3] - cx;
+    const double y = double(e.position[1]) / e.position[3] - cy;
+    // Float positions: a few float roundings of coordinates up to 15.
+    ASSERT_NEAR(std::hypot(x, y), r, 1e-5 * (r + std::abs(cx) + std::abs(cy))) << "trial " << trial;
+  }
+}
+
 TEST(GlEval, PrecedenceAmongTheMaps) {
   EvalMaps maps;
   EvalAttribs a;

@@ -13,9 +13,10 @@ static const GLfloat quartic[5][3] = {{-0.95f, 0.55f, 0.0f},
                                       {0.35f, 0.85f, 0.0f}};
 static const GLfloat colors[3][4] = {
     {1.0f, 0.2f, 0.2f, 1.0f}, {0.2f, 1.0f, 0.2f, 1.0f}, {0.3f, 0.4f, 1.0f, 1.0f}};
-/* The quarter circle of radius 0.3 about (0.6, -0.6): weights 1, 1/sqrt(2), 1. */
+/* The quarter circle of radius 0.3 about (0.6, -0.6): the corner (0.9, -0.3) with weight
+ * 1/sqrt(2), given premultiplied by it, between the end points of weight 1. */
 static const GLfloat arc[3][4] = {{0.9f, -0.6f, 0.0f, 1.0f},
-                                  {0.6363961f, -0.0636039f, 0.0f, 0.7071068f},
+                                  {0.6363961f, -0.2121320f, 0.0f, 0.7071068f},
                                   {0.6f, -0.3f, 0.0f, 1.0f}};
 
 static void control_points(const GLfloat* p, int n, int stride) {
@@ -100,7 +101,7 @@ static void reshape(int w, int h) {
   glViewport(0, 0, w, h);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  glOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
+  glOrtho(-1.0 * w / h, 1.0 * w / h, -1.0, 1.0, -1.0, 1.0); /* square units: a round arc */
   glMatrixMode(GL_MODELVIEW);
 }
 
