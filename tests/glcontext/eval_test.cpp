@@ -690,6 +690,47 @@ TEST(GlEval, EvalCoord1DrawsTheClosedFormsVertices) {
   }
 }
 
+// A bicubic surface given through glMap2 with padded strides, evaluated by glEvalCoord2
+// at multiples of 1/16, where de Casteljau on integer points is exact: the same pixels as
+// glVertex at de Casteljau's points.
+TEST(GlEval, EvalCoord2DrawsDeCasteljausVertices) {
+  Rng rng{509};
+  for (int trial = 0; trial < 20; ++trial) {
+    const int uorder = 2 + trial % 3, vorder = 2 + (trial / 3) % 3;
+    // v fastest in memory, one value of padding after each point.
+    const int vstride = 4, ustride = vorder * vstride;
+    std::vector<float> given(std::size_t(uorder * ustride), 99);
+    EvalMap oracle;
+    oracle.uorder = uorder;
+    oracle.vorder = vorder;
+    oracle.points.resize(std::size_t(uorder * vorder * 3));
+    for (int i = 0; i < uorder; ++i)
+      for (int j = 0; j < vorder; ++j)
+        for (int c = 0; c < 3; ++c) {
+          const double value = c == 2 ? 0 : double(4 + rng.below(56));
+          given[std::size_t(i * ustride + j * vstride + c)] = float(value);
+          oracle.points[std::size_t((j * uorder + i) * 3 + c)] = value;
+        }
+    auto a = make(), b = make();
+    pixel_projection(*a, 64, 64);
+    pixel_projection(*b, 64, 64);
+    a->Map2(GL_MAP2_VERTEX_3, 0.0, 1.0, ustride, uorder, 0.0, 1.0, vstride, vorder, given.data());
+    a->Enable(GL_MAP2_VERTEX_3);
+    a->Begin(GL_POINTS);
+    b->Begin(GL_POINTS);
+    for (int i = 0; i <= 16; ++i)
+      for (int j = 0; j <= 16; ++j) {
+        a->EvalCoord2(i / 16.0, j / 16.0);
+        b->Vertex(float(de_casteljau_2d(oracle, 3, 0, i / 16.0, j / 16.0, 0)),
+                  float(de_casteljau_2d(oracle, 3, 1, i / 16.0, j / 16.0, 0)), 0, 1);
+      }
+    a->End();
+    b->End();
+    EXPECT_GT(lit_pixels(*a), 0);
+    ASSERT_EQ(bytes_of(*a), bytes_of(*b)) << "trial " << trial;
+  }
+}
+
 TEST(GlEval, EvaluatedColoursNormalsAndTexCoordsLeaveTheCurrentOnesAlone) {
   auto c = make();
   pixel_projection(*c, 64, 64);
