@@ -6,6 +6,7 @@ rastrum_module(gl
     context_state.cpp
     context_lists.cpp
     context_query.cpp
+    context_eval.cpp
     context_texture.cpp
     pixels.cpp
   DEPS rastrum_render3d)
