@@ -2,7 +2,7 @@
 # The sources are compiled once; librastrum-glu.so takes its gl* symbols from rastrum's GL
 # library when that is part of the build, else from whatever GL library the program
 # loads. The tests link the same objects over Mesa's OSMesa.
-add_library(rastrum_glu_objects OBJECT matrix.cpp quadric.cpp strings.cpp)
+add_library(rastrum_glu_objects OBJECT matrix.cpp nurbs.cpp quadric.cpp strings.cpp)
 target_include_directories(rastrum_glu_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include/rastrum-gl>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -37,6 +37,47 @@ constexpr ErrorText kErrors[] = {
     {GLU_INVALID_OPERATION, "invalid operation"},
 };
 
+// GLU_NURBS_ERROR1 to GLU_NURBS_ERROR37, in order.
+constexpr const char* kNurbsErrors[] = {
+    "unsupported spline order",
+    "too few knots for the order",
+    "the valid knot range is empty",
+    "the knot sequence decreases",
+    "a knot's multiplicity exceeds the order",
+    "a curve or surface begun inside an unfinished curve",
+    "gluEndCurve() without gluBeginCurve()",
+    "missing or extra vertex data",
+    "piecewise-linear trimming curves cannot be drawn",
+    "missing or extra domain data",
+    "missing or extra domain data",
+    "gluEndSurface() inside an unfinished trimming loop",
+    "gluEndSurface() without gluBeginSurface()",
+    "a curve of the wrong type as a trimming curve",
+    "gluBeginTrim() outside a surface",
+    "a trimming loop, curve or surface begun inside an unfinished trimming loop",
+    "gluEndTrim() without gluBeginTrim()",
+    "an invalid or empty trimming curve",
+    "gluPwlCurve() outside a trimming loop",
+    "a piecewise-linear trimming curve used twice",
+    "piecewise-linear and NURBS trimming curves mixed",
+    "trimming data outside a trimming loop",
+    "a NURBS curve used twice",
+    "NURBS and piecewise-linear trimming curves mixed",
+    "a NURBS surface used twice",
+    "an invalid property",
+    "a curve or surface begun inside an unfinished surface",
+    "intersecting or misoriented trimming curves",
+    "intersecting trimming curves",
+    "unused",
+    "trimming curves that do not connect or close",
+    "an unknown knot error",
+    "a negative count",
+    "a stride smaller than a control point",
+    "an unknown map type",
+    "a null knot or control point array",
+    "a repeated point on a piecewise-linear trimming curve",
+};
+
 }  // namespace
 
 extern "C" {
@@ -44,6 +85,8 @@ extern "C" {
 RASTRUM_GLU_EXPORT const GLubyte* GLAPIENTRY gluErrorString(GLenum error) {
   for (const ErrorText& entry : kErrors)
     if (entry.code == error) return text(entry.description);
+  if (error >= GLU_NURBS_ERROR1 && error <= GLU_NURBS_ERROR37)
+    return text(kNurbsErrors[error - GLU_NURBS_ERROR1]);
   return nullptr;
 }
 

@@ -2,6 +2,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <initializer_list>
 #include <sstream>
@@ -20,7 +21,28 @@ void add(const char* name, std::initializer_list<double> args) {
   record().push_back(GlCall{name, std::vector<double>(args)});
 }
 
+struct Queries {
+  float modelview[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  float projection[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  int viewport[4] = {0, 0, 100, 100};
+  bool auto_normal = false;
+};
+
+Queries& queries() {
+  static Queries q;
+  return q;
+}
+
 }  // namespace
+
+void set_queries(const float* modelview, const float* projection, const int* viewport,
+                 bool auto_normal) {
+  Queries& q = queries();
+  std::copy(modelview, modelview + 16, q.modelview);
+  std::copy(projection, projection + 16, q.projection);
+  std::copy(viewport, viewport + 4, q.viewport);
+  q.auto_normal = auto_normal;
+}
 
 std::vector<GlCall> take_calls() {
   return std::exchange(record(), {});
@@ -100,6 +122,30 @@ void GLAPIENTRY glTexCoord2f(GLfloat s, GLfloat t) {
 }
 void GLAPIENTRY glTexCoord2d(GLdouble s, GLdouble t) {
   add("texcoord", {s, t});
+}
+void GLAPIENTRY glTexCoord1f(GLfloat s) {
+  add("texcoord", {s});
+}
+void GLAPIENTRY glTexCoord3f(GLfloat s, GLfloat t, GLfloat r) {
+  add("texcoord", {s, t, r});
+}
+void GLAPIENTRY glTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) {
+  add("texcoord", {s, t, r, q});
+}
+void GLAPIENTRY glColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  add("color", {r, g, b, a});
+}
+void GLAPIENTRY glGetFloatv(GLenum name, GLfloat* out) {
+  const glu_test::Queries& q = glu_test::queries();
+  if (name == GL_MODELVIEW_MATRIX) std::copy(q.modelview, q.modelview + 16, out);
+  if (name == GL_PROJECTION_MATRIX) std::copy(q.projection, q.projection + 16, out);
+}
+void GLAPIENTRY glGetIntegerv(GLenum name, GLint* out) {
+  const glu_test::Queries& q = glu_test::queries();
+  if (name == GL_VIEWPORT) std::copy(q.viewport, q.viewport + 4, out);
+}
+GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
+  return cap == GL_AUTO_NORMAL && glu_test::queries().auto_normal ? GL_TRUE : GL_FALSE;
 }
 void GLAPIENTRY glMultMatrixd(const GLdouble* m) {
   add("multmatrix", {m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10], m[11],

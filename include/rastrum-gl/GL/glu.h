@@ -270,6 +270,35 @@ RASTRUM_GLU_API void GLAPIENTRY gluPartialDisk(GLUquadric* quad, GLdouble inner,
                                                GLint slices, GLint loops, GLdouble start,
                                                GLdouble sweep);
 
+/* NURBS: curves and surfaces, trimmed by NURBS and piecewise-linear loops in the domain,
+ * drawn through GL or returned through the GLU_NURBS_* callbacks. */
+RASTRUM_GLU_API GLUnurbs* GLAPIENTRY gluNewNurbsRenderer(void);
+RASTRUM_GLU_API void GLAPIENTRY gluDeleteNurbsRenderer(GLUnurbs* nurb);
+RASTRUM_GLU_API void GLAPIENTRY gluNurbsProperty(GLUnurbs* nurb, GLenum property, GLfloat value);
+RASTRUM_GLU_API void GLAPIENTRY gluGetNurbsProperty(GLUnurbs* nurb, GLenum property, GLfloat* data);
+RASTRUM_GLU_API void GLAPIENTRY gluLoadSamplingMatrices(GLUnurbs* nurb, const GLfloat* model,
+                                                        const GLfloat* perspective,
+                                                        const GLint* view);
+RASTRUM_GLU_API void GLAPIENTRY gluNurbsCallback(GLUnurbs* nurb, GLenum which,
+                                                 _GLUfuncptr CallBackFunc);
+RASTRUM_GLU_API void GLAPIENTRY gluNurbsCallbackData(GLUnurbs* nurb, GLvoid* userData);
+RASTRUM_GLU_API void GLAPIENTRY gluNurbsCallbackDataEXT(GLUnurbs* nurb, GLvoid* userData);
+RASTRUM_GLU_API void GLAPIENTRY gluBeginCurve(GLUnurbs* nurb);
+RASTRUM_GLU_API void GLAPIENTRY gluEndCurve(GLUnurbs* nurb);
+RASTRUM_GLU_API void GLAPIENTRY gluNurbsCurve(GLUnurbs* nurb, GLint knotCount, GLfloat* knots,
+                                              GLint stride, GLfloat* control, GLint order,
+                                              GLenum type);
+RASTRUM_GLU_API void GLAPIENTRY gluBeginSurface(GLUnurbs* nurb);
+RASTRUM_GLU_API void GLAPIENTRY gluEndSurface(GLUnurbs* nurb);
+RASTRUM_GLU_API void GLAPIENTRY gluNurbsSurface(GLUnurbs* nurb, GLint sKnotCount, GLfloat* sKnots,
+                                                GLint tKnotCount, GLfloat* tKnots, GLint sStride,
+                                                GLint tStride, GLfloat* control, GLint sOrder,
+                                                GLint tOrder, GLenum type);
+RASTRUM_GLU_API void GLAPIENTRY gluBeginTrim(GLUnurbs* nurb);
+RASTRUM_GLU_API void GLAPIENTRY gluEndTrim(GLUnurbs* nurb);
+RASTRUM_GLU_API void GLAPIENTRY gluPwlCurve(GLUnurbs* nurb, GLint count, GLfloat* data,
+                                            GLint stride, GLenum type);
+
 #ifdef __cplusplus
 }
 #endif
