@@ -51,6 +51,8 @@ set(GL_CORPUS_PROGRAMS
   materials_shininess
   matrix_stacks
   normalize_rescale
+  nurbs_curve
+  nurbs_trimmed_surface
   points_large_smooth
   polygons_antialiased
   polygon_mode
