@@ -786,9 +786,14 @@ bool build_trim_edges(GLUnurbs* n, double tolerance, double scale, std::vector<E
       return false;
     }
     pts.back() = pts.front();
+    const std::size_t before = edges.size();
     for (std::size_t i = 0; i + 1 < pts.size(); ++i)
       if (pts[i].u != pts[i + 1].u || pts[i].v != pts[i + 1].v)
         edges.push_back({pts[i], pts[i + 1]});
+    if (edges.size() == before) {
+      fail(n, 18);  // a loop that is a single point
+      return false;
+    }
   }
   return true;
 }

@@ -26,6 +26,12 @@ target_compile_definitions(glu_tests
   PRIVATE GLU_REFERENCE_RENDER="$<TARGET_FILE:glu_reference_render>")
 add_dependencies(glu_tests glu_reference_render)
 
+# NURBS: the evaluator against independent oracles, the callback stream, and GL mode over
+# the call recorder.
+rastrum_test(glu_nurbs_tests SOURCES nurbs_test.cpp gl_recorder.cpp
+             LIBS rastrum_glu_objects gmpxx gmp)
+target_include_directories(glu_nurbs_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
 # The same pictures through librastrum-glu.so over rastrum's own GL library.
 if(TARGET rastrum_gl_shared)
   rastrum_test(glu_rastrum_gl_tests SOURCES rastrum_gl_test.cpp quadric_case.cpp render_scene.cpp
