@@ -771,6 +771,11 @@ bool build_trim_edges(GLUnurbs* n, double tolerance, double scale, std::vector<E
     for (const TrimPiece& piece : loop) {
       std::vector<Pt> part;
       sample_piece(piece, tolerance, part);
+      for (const Pt& p : part)
+        if (!std::isfinite(p.u) || !std::isfinite(p.v)) {
+          fail(n, 18);  // a NURBS trimming curve through w = 0, or with NaN
+          return false;
+        }
       if (part.empty()) continue;
       if (!pts.empty()) {
         if (!near(pts.back(), part.front())) {

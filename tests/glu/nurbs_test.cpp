@@ -1081,6 +1081,18 @@ TEST(NurbsErrors, BeginEndMistakes) {
          gluEndCurve(n);
        },
        {8}},
+      {"a trimming curve through NaN",
+       [](GLUnurbs* n, GLfloat* knots, GLfloat* pts, GLfloat*) {
+         static GLfloat arc[] = {0, 0, 1, NAN, 0, 1, 0, 0, 1};
+         static GLfloat arc_knots[] = {0, 0, 0, 1, 1, 1};
+         gluBeginSurface(n);
+         gluNurbsSurface(n, 4, knots, 4, knots, 6, 3, pts, 2, 2, GL_MAP2_VERTEX_3);
+         gluBeginTrim(n);
+         gluNurbsCurve(n, 6, arc_knots, 3, arc, 3, GLU_MAP1_TRIM_3);
+         gluEndTrim(n);
+         gluEndSurface(n);
+       },
+       {18}},
       {"no vertex map",
        [](GLUnurbs* n, GLfloat* knots, GLfloat* pts, GLfloat*) {
          gluBeginSurface(n);
