@@ -1210,6 +1210,136 @@ TEST(NurbsErrors, RandomInputNeverCrashes) {
   }
 }
 
+TEST(NurbsTrim, OutlineModes) {
+  Rng rng(17);
+  const std::vector<double> knots = {0, 0, 0, 0, 0.5, 1, 1, 1, 1};
+  for (int trial = 0; trial < 100; ++trial) {
+    const std::vector<Loop> loops = {star(rng, 0.5, 0.5, 0.35, 0.48, 12, false),
+                                     star(rng, 0.5, 0.5, 0.05, 0.15, 7, true)};
+    std::size_t fill = 0;
+    const float u_step = float(uniform_int(rng, 2, 12)), v_step = float(uniform_int(rng, 2, 12));
+    for (GLenum mode : {GLU_FILL, GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH}) {
+      Capture cap;
+      GLUnurbs* n = tessellator(&cap);
+      gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+      gluNurbsProperty(n, GLU_U_STEP, u_step);
+      gluNurbsProperty(n, GLU_V_STEP, v_step);
+      gluNurbsProperty(n, GLU_DISPLAY_MODE, float(mode));
+      gluBeginSurface(n);
+      plane(n, knots);
+      for (const Loop& l : loops) {
+        std::vector<float> pts = to_float(l.pts);
+        gluBeginTrim(n);
+        gluPwlCurve(n, GLint(pts.size() / 2), pts.data(), 2, GLU_MAP1_TRIM_2);
+        gluEndTrim(n);
+      }
+      gluEndSurface(n);
+      gluDeleteNurbsRenderer(n);
+      ASSERT_TRUE(errors().empty());
+      if (mode == GLU_FILL) {
+        fill = triangles(cap).size();
+      } else if (mode == GLU_OUTLINE_POLYGON) {
+        EXPECT_EQ(cap.prims.size(), fill);
+      } else {
+        // The trimming loops themselves, one closed line strip each.
+        ASSERT_EQ(cap.prims.size(), loops.size());
+        for (std::size_t k = 0; k < loops.size(); ++k) {
+          const Prim& p = cap.prims[k];
+          EXPECT_EQ(p.type, GLenum(GL_LINE_STRIP));
+          ASSERT_EQ(p.v.size(), loops[k].pts.size() / 2);
+          for (std::size_t i = 0; i < p.v.size(); ++i) {
+            EXPECT_NEAR(p.v[i].pos[0], loops[k].pts[2 * i], 1e-6);
+            EXPECT_NEAR(p.v[i].pos[1], loops[k].pts[2 * i + 1], 1e-6);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(NurbsSurface, NormalAndColourMapsReplaceTheDefaults) {
+  Rng rng(18);
+  for (int trial = 0; trial < 300; ++trial) {
+    const SurfaceCase s = random_surface(rng, trial % 2);
+    // Constant maps: partition of unity gives back the constant at every vertex.
+    const float normal[3] = {float(uniform(rng, -1, 1)), float(uniform(rng, -1, 1)), 1.0f};
+    const float colour[4] = {float(uniform(rng, 0, 1)), float(uniform(rng, 0, 1)),
+                             float(uniform(rng, 0, 1)), 0.5f};
+    std::vector<float> normals, colours;
+    for (int i = 0; i < s.count_u() * s.count_v(); ++i) {
+      normals.insert(normals.end(), normal, normal + 3);
+      colours.insert(colours.end(), colour, colour + 4);
+    }
+    std::vector<float> ku = to_float(s.ku), kv = to_float(s.kv), pts = to_float(s.pts);
+    Capture cap;
+    GLUnurbs* n = tessellator(&cap);
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(n, GLU_U_STEP, 3);
+    gluNurbsProperty(n, GLU_V_STEP, 3);
+    gluBeginSurface(n);
+    gluNurbsSurface(n, GLint(ku.size()), ku.data(), GLint(kv.size()), kv.data(),
+                    s.count_v() * s.dim, s.dim, pts.data(), s.order_u, s.order_v,
+                    s.dim == 4 ? GL_MAP2_VERTEX_4 : GL_MAP2_VERTEX_3);
+    gluNurbsSurface(n, GLint(ku.size()), ku.data(), GLint(kv.size()), kv.data(), s.count_v() * 3, 3,
+                    normals.data(), s.order_u, s.order_v, GL_MAP2_NORMAL);
+    gluNurbsSurface(n, GLint(ku.size()), ku.data(), GLint(kv.size()), kv.data(), s.count_v() * 4, 4,
+                    colours.data(), s.order_u, s.order_v, GL_MAP2_COLOR_4);
+    gluEndSurface(n);
+    gluDeleteNurbsRenderer(n);
+    ASSERT_TRUE(errors().empty());
+    ASSERT_FALSE(cap.prims.empty());
+    for (const Prim& p : cap.prims)
+      for (const Vtx& v : p.v) {
+        ASSERT_TRUE(v.has_normal && v.has_color);
+        for (int e = 0; e < 3; ++e)
+          EXPECT_NEAR(v.normal[e], normal[e], 1e-5);
+        for (int e = 0; e < 4; ++e)
+          EXPECT_NEAR(v.color[e], colour[e], 1e-5);
+      }
+  }
+}
+
+TEST(NurbsSampling, WindowParametricErrorBoundsTheDistanceInPixels) {
+  Rng rng(19);
+  const GLfloat model[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  const GLfloat proj[16] = {0.1f, 0, 0, 0, 0, 0.1f, 0, 0, 0, 0, 0.1f, 0, 0, 0, 0, 1};
+  const GLint view[4] = {0, 0, 400, 300};
+  for (int trial = 0; trial < 500; ++trial) {
+    const CurveCase c = random_curve(rng, false);
+    const float tol = float(uniform(rng, 0.5, 4));
+    Capture cap;
+    cap.tex_dim = 1;
+    GLUnurbs* n = tessellator(&cap);
+    gluLoadSamplingMatrices(n, model, proj, view);
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR);
+    gluNurbsProperty(n, GLU_PARAMETRIC_TOLERANCE, tol);
+    draw_with_parameter(n, c);
+    gluDeleteNurbsRenderer(n);
+    const std::vector<Vtx>& vs = cap.prims.at(0).v;
+    // Window x = 20 (x + 10), y = 15 (y + 10): scale before measuring.
+    auto window = [](const double* p, double* w) {
+      w[0] = 20 * p[0];
+      w[1] = 15 * p[1];
+      w[2] = 0;
+    };
+    for (std::size_t i = 0; i + 1 < vs.size(); ++i) {
+      const double a[3] = {vs[i].pos[0], vs[i].pos[1], 0};
+      const double b[3] = {vs[i + 1].pos[0], vs[i + 1].pos[1], 0};
+      double wa[3], wb[3];
+      window(a, wa);
+      window(b, wb);
+      const float fa[3] = {float(wa[0]), float(wa[1]), 0}, fb[3] = {float(wb[0]), float(wb[1]), 0};
+      for (int k = 1; k < 8; ++k) {
+        const double u = vs[i].tex[0] + (vs[i + 1].tex[0] - vs[i].tex[0]) * k / 8.0;
+        double p[3], wp[3];
+        oracle_point(c, u, p);
+        window(p, wp);
+        EXPECT_LE(distance_to_segment(wp, fa, fb), tol * 1.001 + 1e-2) << trial;
+      }
+    }
+  }
+}
+
 // --- the callback stream, and GL mode against it ----------------------------------------
 
 struct Plain {
