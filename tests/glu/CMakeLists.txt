@@ -30,7 +30,6 @@ add_dependencies(glu_tests glu_reference_render)
 # the call recorder.
 rastrum_test(glu_nurbs_tests SOURCES nurbs_test.cpp gl_recorder.cpp
              LIBS rastrum_glu_objects gmpxx gmp)
-target_include_directories(glu_nurbs_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # The same pictures through librastrum-glu.so over rastrum's own GL library.
 if(TARGET rastrum_gl_shared)
