@@ -282,6 +282,38 @@ class Output {
   bool gl_;
 };
 
+// GL's evaluators, through which classic GLU draws, leave the current normal, colour and
+// texture coordinates alone; so does the renderer: it restores those that it sent.
+class KeepCurrent {
+ public:
+  KeepCurrent(const GLUnurbs* n, bool normal, bool color, bool tex)
+      : active_(n->mode == GLU_NURBS_RENDERER), normal_(normal), color_(color), tex_(tex) {
+    if (!active_) return;
+    if (normal_) glGetFloatv(GL_CURRENT_NORMAL, n_);
+    if (color_) glGetFloatv(GL_CURRENT_COLOR, c_);
+    if (tex_) glGetFloatv(GL_CURRENT_TEXTURE_COORDS, t_);
+  }
+  ~KeepCurrent() {
+    if (!active_) return;
+    if (normal_) glNormal3f(n_[0], n_[1], n_[2]);
+    if (color_) glColor4f(c_[0], c_[1], c_[2], c_[3]);
+    if (tex_) glTexCoord4f(t_[0], t_[1], t_[2], t_[3]);
+  }
+  KeepCurrent(const KeepCurrent&) = delete;
+  KeepCurrent& operator=(const KeepCurrent&) = delete;
+
+ private:
+  bool active_, normal_, color_, tex_;
+  GLfloat n_[3] = {0, 0, 1}, c_[4] = {1, 1, 1, 1}, t_[4] = {0, 0, 0, 1};
+};
+
+template <class Parts>
+bool has_role(const Parts& parts, Role role) {
+  for (const auto& p : parts)
+    if (p.info.role == role) return true;
+  return false;
+}
+
 // Sends triangles (three vertices each, counter-clockwise in the domain) by display mode.
 void emit_triangles(GLUnurbs* n, Output& out, const std::vector<Vertex>& tris) {
   if (tris.empty()) return;
@@ -520,6 +552,8 @@ void draw_curve(GLUnurbs* n) {
     if (s.knots[k] < s.knots[k + 1])
       steps[k] = span_steps(sampler, s.knots.data(), s.order, k, m, sampler.step_u);
   const std::vector<double> params = grid_params(s.knots, s.order, steps);
+  const KeepCurrent keep(n, has_role(n->curves, Role::normal), has_role(n->curves, Role::color),
+                         has_role(n->curves, Role::texture));
   Output out(n);
   out.begin(GL_LINE_STRIP);
   for (double u : params)
@@ -885,14 +919,14 @@ void draw_surface(GLUnurbs* n) {
   }
 
   SurfaceEval ev{&n->surfaces, true};
-  bool has_normal_map = false;
-  for (const SurfacePart& p : n->surfaces)
-    has_normal_map |= p.info.role == Role::normal;
+  const bool has_normal_map = has_role(n->surfaces, Role::normal);
   // GL draws classic GLU's surfaces through evaluators, whose automatic normals are on
   // only with GL_AUTO_NORMAL; the tessellator's callbacks always get them.
   if (!has_normal_map && n->mode == GLU_NURBS_RENDERER)
     ev.auto_normal = glIsEnabled(GL_AUTO_NORMAL) != GL_FALSE;
 
+  const KeepCurrent keep(n, has_normal_map || ev.auto_normal, has_role(n->surfaces, Role::color),
+                         has_role(n->surfaces, Role::texture));
   Output out(n);
   if (n->display_mode == GLU_OUTLINE_PATCH) {
     outline_patch(out, ev, s, gu, gv, edges);

@@ -139,6 +139,11 @@ void GLAPIENTRY glGetFloatv(GLenum name, GLfloat* out) {
   const glu_test::Queries& q = glu_test::queries();
   if (name == GL_MODELVIEW_MATRIX) std::copy(q.modelview, q.modelview + 16, out);
   if (name == GL_PROJECTION_MATRIX) std::copy(q.projection, q.projection + 16, out);
+  // GL's initial current values.
+  static const GLfloat normal[3] = {0, 0, 1}, color[4] = {1, 1, 1, 1}, tex[4] = {0, 0, 0, 1};
+  if (name == GL_CURRENT_NORMAL) std::copy(normal, normal + 3, out);
+  if (name == GL_CURRENT_COLOR) std::copy(color, color + 4, out);
+  if (name == GL_CURRENT_TEXTURE_COORDS) std::copy(tex, tex + 4, out);
 }
 void GLAPIENTRY glGetIntegerv(GLenum name, GLint* out) {
   const glu_test::Queries& q = glu_test::queries();

@@ -21,7 +21,8 @@ std::vector<GlCall> take_calls();
 std::string to_text(const std::vector<GlCall>& calls);
 std::vector<GlCall> calls_from_text(const std::string& text);
 
-// What the recorder answers to glGetFloatv (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX),
+// What the recorder answers to glGetFloatv (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX; the
+// GL_CURRENT_ values are GL's initial ones),
 // glGetIntegerv (GL_VIEWPORT) and glIsEnabled (GL_AUTO_NORMAL); queries are not recorded.
 // Identity matrices, a 100 x 100 viewport and automatic normals off until set.
 void set_queries(const float* modelview, const float* projection, const int* viewport,

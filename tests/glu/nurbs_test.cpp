@@ -1492,6 +1492,16 @@ TEST(NurbsRenderer, GlCallsRepeatTheTessellatorStream) {
       ASSERT_EQ(calls[c].name, "end");
       ++c;
     }
+    // Then GL's current normal (when one was sent) and texture coordinates come back.
+    std::vector<std::vector<double>> restored;
+    if (auto_normal) restored.push_back({0, 0, 1});
+    restored.push_back({0, 0, 0, 1});
+    for (const std::vector<double>& args : restored) {
+      ASSERT_LT(c, calls.size());
+      EXPECT_EQ(calls[c].name, args.size() == 3 ? "normal" : "texcoord");
+      EXPECT_EQ(calls[c].args, args);
+      ++c;
+    }
     EXPECT_EQ(c, calls.size()) << trial;
   }
 }
