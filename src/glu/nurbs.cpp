@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <new>
 #include <vector>
 
@@ -314,22 +315,44 @@ bool has_role(const Parts& parts, Role role) {
   return false;
 }
 
-// Sends triangles (three vertices each, counter-clockwise in the domain) by display mode.
-void emit_triangles(GLUnurbs* n, Output& out, const std::vector<Vertex>& tris) {
-  if (tris.empty()) return;
-  if (n->display_mode == GLU_OUTLINE_POLYGON) {
-    for (std::size_t i = 0; i + 2 < tris.size(); i += 3) {
-      out.begin(GL_LINE_LOOP);
-      for (std::size_t k = 0; k < 3; ++k)
-        out.vertex(tris[i + k]);
-      out.end();
-    }
-    return;
+// Convex polygons of a trimmed surface's row (grid cells and the trapezoids cut from them),
+// three or four vertices each, counter-clockwise in the domain.
+struct Polygons {
+  std::vector<Vertex> vertices;
+  std::vector<int> sizes;
+  void add(std::initializer_list<Vertex> polygon) {
+    vertices.insert(vertices.end(), polygon);
+    sizes.push_back(int(polygon.size()));
   }
-  out.begin(GL_TRIANGLES);
-  for (const Vertex& v : tris)
-    out.vertex(v);
-  out.end();
+  void clear() {
+    vertices.clear();
+    sizes.clear();
+  }
+};
+
+// GLU_FILL sends the polygons as fans of triangles, GLU_OUTLINE_POLYGON as their outlines.
+void emit_polygons(GLUnurbs* n, Output& out, const Polygons& polys) {
+  if (polys.sizes.empty()) return;
+  const bool outline = n->display_mode == GLU_OUTLINE_POLYGON;
+  if (!outline) out.begin(GL_TRIANGLES);
+  std::size_t first = 0;
+  for (int size : polys.sizes) {
+    const Vertex* p = &polys.vertices[first];
+    if (outline) {
+      out.begin(GL_LINE_LOOP);
+      for (int k = 0; k < size; ++k)
+        out.vertex(p[k]);
+      out.end();
+    } else {
+      for (int k = 1; k + 1 < size; ++k) {
+        out.vertex(p[0]);
+        out.vertex(p[k]);
+        out.vertex(p[k + 1]);
+      }
+    }
+    first += std::size_t(size);
+  }
+  if (!outline) out.end();
 }
 
 // --- sampling ----------------------------------------------------------------------------
@@ -729,18 +752,22 @@ void crossings_at(const std::vector<Edge>& edges, const std::vector<int>& which,
   std::sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) { return a.u < b.u; });
 }
 
-void add_triangle(const SurfaceEval& ev, Pt a, Pt b, Pt c, std::vector<Vertex>& tris) {
-  const double area = (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
-  if (!(area > 0.0)) return;
-  tris.push_back(ev.at(a.u, a.v));
-  tris.push_back(ev.at(b.u, b.v));
-  tris.push_back(ev.at(c.u, c.v));
+// The trapezoid between levels a and b (bl, br below, tl, tr above): a quadrilateral, a
+// triangle where one side has shrunk to a point, or nothing.
+void add_trapezoid(const SurfaceEval& ev, Pt bl, Pt br, Pt tr, Pt tl, Polygons& polys) {
+  const bool bottom = br.u > bl.u, top = tr.u > tl.u;
+  if (bottom && top)
+    polys.add({ev.at(bl.u, bl.v), ev.at(br.u, br.v), ev.at(tr.u, tr.v), ev.at(tl.u, tl.v)});
+  else if (bottom)
+    polys.add({ev.at(bl.u, bl.v), ev.at(br.u, br.v), ev.at(tr.u, tr.v)});
+  else if (top)
+    polys.add({ev.at(bl.u, bl.v), ev.at(tr.u, tr.v), ev.at(tl.u, tl.v)});
 }
 
 // The kept part of a cell that trim edges cross, as trapezoids between event levels.
 void cut_cell(const SurfaceEval& ev, const std::vector<Edge>& edges,
               const std::vector<int>& row_edges, const std::vector<int>& cell_edges, double u0,
-              double u1, double v0, double v1, std::vector<Vertex>& tris) {
+              double u1, double v0, double v1, Polygons& polys) {
   std::vector<Edge> pieces;
   std::vector<double> levels = {v0, v1};
   for (int idx : cell_edges) {
@@ -785,8 +812,7 @@ void cut_cell(const SurfaceEval& ev, const std::vector<Edge>& edges,
       if (winding > 0) {
         const Pt bl{side_u(left, a, u0), a}, tl{side_u(left, b, u0), b};
         const Pt br{side_u(right, a, u1), a}, tr{side_u(right, b, u1), b};
-        add_triangle(ev, bl, br, tr, tris);
-        add_triangle(ev, bl, tr, tl, tris);
+        add_trapezoid(ev, bl, br, tr, tl, polys);
       }
       if (last) break;
       winding += xs[c].delta;
@@ -937,26 +963,33 @@ void draw_surface(GLUnurbs* n) {
   for (int i = 0; i <= nu; ++i)
     upper[i] = ev.at(gu[i], gv[0]);
 
+  if (n->loops.empty() && n->display_mode == GLU_OUTLINE_POLYGON) {
+    // The grid's quadrilaterals, as the lines of a GL_LINE mesh: every row, every column.
+    for (int j = 0; j <= nv; ++j) {
+      out.begin(GL_LINE_STRIP);
+      for (int i = 0; i <= nu; ++i)
+        out.vertex(ev.at(gu[i], gv[j]));
+      out.end();
+    }
+    for (int i = 0; i <= nu; ++i) {
+      out.begin(GL_LINE_STRIP);
+      for (int j = 0; j <= nv; ++j)
+        out.vertex(ev.at(gu[i], gv[j]));
+      out.end();
+    }
+    return;
+  }
   if (n->loops.empty()) {
     for (int j = 0; j < nv; ++j) {
       std::swap(lower, upper);
       for (int i = 0; i <= nu; ++i)
         upper[i] = ev.at(gu[i], gv[j + 1]);
-      if (n->display_mode == GLU_FILL) {
-        out.begin(GL_TRIANGLE_STRIP);
-        for (int i = 0; i <= nu; ++i) {
-          out.vertex(upper[i]);
-          out.vertex(lower[i]);
-        }
-        out.end();
-      } else {
-        std::vector<Vertex> tris;
-        for (int i = 0; i < nu; ++i) {
-          tris.insert(tris.end(), {upper[i], lower[i], upper[i + 1]});
-          tris.insert(tris.end(), {upper[i + 1], lower[i], lower[i + 1]});
-        }
-        emit_triangles(n, out, tris);
+      out.begin(GL_TRIANGLE_STRIP);
+      for (int i = 0; i <= nu; ++i) {
+        out.vertex(upper[i]);
+        out.vertex(lower[i]);
       }
+      out.end();
     }
     return;
   }
@@ -976,7 +1009,7 @@ void draw_surface(GLUnurbs* n) {
   }
   std::vector<std::vector<int>> cells(static_cast<std::size_t>(nu));
   std::vector<Crossing> mid;
-  std::vector<Vertex> tris;
+  Polygons polys;
   for (int j = 0; j < nv; ++j) {
     std::swap(lower, upper);
     for (int i = 0; i <= nu; ++i)
@@ -996,23 +1029,22 @@ void draw_surface(GLUnurbs* n) {
         cells[i].push_back(idx);
     }
     crossings_at(edges, rows[j], 0.5 * (v0 + v1), mid);
-    tris.clear();
+    polys.clear();
     int winding = 0;
     std::size_t c = 0;
     for (int i = 0; i < nu; ++i) {
       if (!cells[i].empty()) {
-        cut_cell(ev, edges, rows[j], cells[i], gu[i], gu[i + 1], v0, v1, tris);
+        cut_cell(ev, edges, rows[j], cells[i], gu[i], gu[i + 1], v0, v1, polys);
         continue;
       }
       const double centre = 0.5 * (gu[i] + gu[i + 1]);
       for (; c < mid.size() && mid[c].u < centre; ++c)
         winding += mid[c].delta;
       if (winding > 0) {
-        tris.insert(tris.end(), {upper[i], lower[i], upper[i + 1]});
-        tris.insert(tris.end(), {upper[i + 1], lower[i], lower[i + 1]});
+        polys.add({lower[i], lower[i + 1], upper[i + 1], upper[i]});
       }
     }
-    emit_triangles(n, out, tris);
+    emit_polygons(n, out, polys);
   }
 }
 

@@ -52,6 +52,7 @@ set(GL_CORPUS_PROGRAMS
   matrix_stacks
   normalize_rescale
   nurbs_curve
+  nurbs_outlines
   nurbs_surface_maps
   nurbs_trimmed_surface
   points_large_smooth

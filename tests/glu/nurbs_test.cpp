@@ -1239,7 +1239,14 @@ TEST(NurbsTrim, OutlineModes) {
       if (mode == GLU_FILL) {
         fill = triangles(cap).size();
       } else if (mode == GLU_OUTLINE_POLYGON) {
-        EXPECT_EQ(cap.prims.size(), fill);
+        // The outlines of the cells and trapezoids that FILL cuts into triangles.
+        std::size_t fan_triangles = 0;
+        for (const Prim& p : cap.prims) {
+          EXPECT_EQ(p.type, GLenum(GL_LINE_LOOP));
+          EXPECT_TRUE(p.v.size() == 3 || p.v.size() == 4);
+          fan_triangles += p.v.size() - 2;
+        }
+        EXPECT_EQ(fan_triangles, fill);
       } else {
         // The trimming loops themselves, one closed line strip each.
         ASSERT_EQ(cap.prims.size(), loops.size());
@@ -1411,7 +1418,7 @@ TEST(NurbsCallbacks, DisplayModes) {
   Rng rng(15);
   for (int trial = 0; trial < 200; ++trial) {
     const SurfaceCase s = random_surface(rng, trial % 2);
-    std::size_t fill_triangles = 0;
+    std::size_t rows = 0, columns = 0;
     for (GLenum mode : {GLU_FILL, GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH}) {
       Capture cap;
       GLUnurbs* n = tessellator(&cap);
@@ -1424,12 +1431,15 @@ TEST(NurbsCallbacks, DisplayModes) {
       ASSERT_TRUE(errors().empty());
       EXPECT_EQ(cap.unbalanced, 0);
       if (mode == GLU_FILL) {
-        fill_triangles = triangles(cap).size();
+        // One strip per row of cells, two vertices per grid column.
+        rows = cap.prims.size();
+        columns = cap.prims.at(0).v.size() / 2 - 1;
       } else if (mode == GLU_OUTLINE_POLYGON) {
-        EXPECT_EQ(cap.prims.size(), fill_triangles);
-        for (const Prim& p : cap.prims) {
-          EXPECT_EQ(p.type, GLenum(GL_LINE_LOOP));
-          EXPECT_EQ(p.v.size(), 3u);
+        // The grid's lines: every row and every column of vertices, as GL_LINE meshes draw.
+        ASSERT_EQ(cap.prims.size(), rows + 1 + columns + 1);
+        for (std::size_t k = 0; k < cap.prims.size(); ++k) {
+          EXPECT_EQ(cap.prims[k].type, GLenum(GL_LINE_STRIP));
+          EXPECT_EQ(cap.prims[k].v.size(), k <= rows ? columns + 1 : rows + 1);
         }
       } else {
         // One line strip per distinct knot of each direction in the valid range.
