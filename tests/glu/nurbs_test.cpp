@@ -862,6 +862,62 @@ TEST(NurbsTrim, TrianglesCoverExactlyTheKeptRegion) {
   }
 }
 
+// Loops whose edges and corners lie on the grid lines: the degenerate case of the cutting.
+TEST(NurbsTrim, EdgesOnGridLines) {
+  Rng rng(20);
+  const std::vector<double> knots = {0, 0, 0, 0, 0.5, 1, 1, 1, 1};
+  auto rectangle = [](double u0, double v0, double u1, double v1, bool clockwise) {
+    Loop l;
+    l.pts = clockwise ? std::vector<double>{u0, v0, u0, v1, u1, v1, u1, v0, u0, v0}
+                      : std::vector<double>{u0, v0, u1, v0, u1, v1, u0, v1, u0, v0};
+    return l;
+  };
+  for (int trial = 0; trial < 300; ++trial) {
+    const int grid = 8 * uniform_int(rng, 1, 3);  // cells of 1/8, 1/16 or 1/24
+    auto lattice = [&](int lo, int hi) { return uniform_int(rng, lo, hi) / 8.0; };
+    std::vector<Loop> loops;
+    loops.push_back(rectangle(lattice(0, 1), lattice(0, 1), lattice(7, 8), lattice(7, 8), false));
+    loops.push_back(rectangle(lattice(2, 3), lattice(2, 3), lattice(4, 5), lattice(4, 5), true));
+    Capture cap;
+    GLUnurbs* n = tessellator(&cap);
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(n, GLU_U_STEP, float(grid));
+    gluNurbsProperty(n, GLU_V_STEP, float(grid));
+    gluBeginSurface(n);
+    plane(n, knots);
+    for (const Loop& l : loops) {
+      std::vector<float> pts = to_float(l.pts);
+      gluBeginTrim(n);
+      gluPwlCurve(n, 5, pts.data(), 2, GLU_MAP1_TRIM_2);
+      gluEndTrim(n);
+    }
+    gluEndSurface(n);
+    gluDeleteNurbsRenderer(n);
+    ASSERT_TRUE(errors().empty());
+    double area = 0.0, expect = 0.0;
+    for (const auto& t : triangles(cap))
+      area += 0.5 * ((t[2] - t[0]) * (t[5] - t[1]) - (t[3] - t[1]) * (t[4] - t[0]));
+    for (const Loop& l : loops)
+      for (std::size_t i = 0; i + 3 < l.pts.size(); i += 2)
+        expect += 0.5 * (l.pts[i] * l.pts[i + 3] - l.pts[i + 2] * l.pts[i + 1]);
+    EXPECT_NEAR(area, expect, 1e-6) << trial;
+    const auto tris = triangles(cap);
+    for (int sample = 0; sample < 200; ++sample) {
+      const double u = uniform(rng, 0, 1), v = uniform(rng, 0, 1);
+      if (min_distance_to_loops(loops, u, v) < 1e-5) continue;
+      int covered = 0;
+      bool unsure = false;
+      for (const auto& t : tris) {
+        const int in = inside(t, u, v, 1e-6);
+        unsure |= in < 0;
+        covered += in > 0;
+      }
+      if (unsure) continue;
+      ASSERT_EQ(covered, winding(loops, u, v) > 0 ? 1 : 0) << trial;
+    }
+  }
+}
+
 TEST(NurbsTrim, NurbsCircleHole) {
   Rng rng(13);
   const std::vector<double> knots = {0, 0, 0, 0, 1, 1, 1, 1};
