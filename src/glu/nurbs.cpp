@@ -826,6 +826,7 @@ bool build_trim_edges(GLUnurbs* n, double tolerance, double scale, std::vector<E
   auto near = [&](Pt a, Pt b) {
     return std::fabs(a.u - b.u) <= eps && std::fabs(a.v - b.v) <= eps;
   };
+  bool counter_clockwise = false;
   for (const std::vector<TrimPiece>& loop : n->loops) {
     std::vector<Pt> pts;
     for (const TrimPiece& piece : loop) {
@@ -859,6 +860,15 @@ bool build_trim_edges(GLUnurbs* n, double tolerance, double scale, std::vector<E
       fail(n, 18);  // a loop that is a single point
       return false;
     }
+    double area = 0.0;
+    for (std::size_t i = before; i < edges.size(); ++i)
+      area += edges[i].a.u * edges[i].b.v - edges[i].b.u * edges[i].a.v;
+    counter_clockwise |= area > 0.0;
+  }
+  // Holes with no outer loop would keep nothing: the loops are misoriented.
+  if (!counter_clockwise) {
+    fail(n, 28);
+    return false;
   }
   return true;
 }

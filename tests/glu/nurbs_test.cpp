@@ -1149,6 +1149,17 @@ TEST(NurbsErrors, BeginEndMistakes) {
          gluEndSurface(n);
        },
        {18}},
+      {"only a clockwise loop",
+       [](GLUnurbs* n, GLfloat* knots, GLfloat* pts, GLfloat*) {
+         static GLfloat hole[] = {0.2f, 0.2f, 0.2f, 0.8f, 0.8f, 0.8f, 0.8f, 0.2f, 0.2f, 0.2f};
+         gluBeginSurface(n);
+         gluNurbsSurface(n, 4, knots, 4, knots, 6, 3, pts, 2, 2, GL_MAP2_VERTEX_3);
+         gluBeginTrim(n);
+         gluPwlCurve(n, 5, hole, 2, GLU_MAP1_TRIM_2);
+         gluEndTrim(n);
+         gluEndSurface(n);
+       },
+       {28}},
       {"no vertex map",
        [](GLUnurbs* n, GLfloat* knots, GLfloat* pts, GLfloat*) {
          gluBeginSurface(n);
