@@ -53,6 +53,10 @@ set(GL_CORPUS_PROGRAMS
   materials_shininess
   matrix_stacks
   normalize_rescale
+  nurbs_curve
+  nurbs_outlines
+  nurbs_surface_maps
+  nurbs_trimmed_surface
   points_large_smooth
   polygons_antialiased
   polygon_mode
