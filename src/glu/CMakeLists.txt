@@ -1,8 +1,9 @@
-# GLU 1.3, part 1 (matrices, projection, strings, quadrics), over the GL 1.1 entry points.
+# GLU 1.3, part 1 (matrices, projection, strings, quadrics, the tessellator), over the GL 1.1 entry points.
 # The sources are compiled once; librastrum-glu.so takes its gl* symbols from rastrum's GL
 # library when that is part of the build, else from whatever GL library the program
 # loads. The tests link the same objects over Mesa's OSMesa.
-add_library(rastrum_glu_objects OBJECT matrix.cpp quadric.cpp strings.cpp)
+add_library(rastrum_glu_objects OBJECT matrix.cpp quadric.cpp strings.cpp tess.cpp
+                                      tess_geometry.cpp)
 target_include_directories(rastrum_glu_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include/rastrum-gl>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -26,6 +26,9 @@ target_compile_definitions(glu_tests
   PRIVATE GLU_REFERENCE_RENDER="$<TARGET_FILE:glu_reference_render>")
 add_dependencies(glu_tests glu_reference_render)
 
+# The tessellator against its own oracles (winding numbers, exact areas and signs).
+rastrum_test(glu_tess_tests SOURCES tess_test.cpp LIBS rastrum_glu_objects PkgConfig::OSMESA gmpxx gmp)
+
 # The same pictures through librastrum-glu.so over rastrum's own GL library.
 if(TARGET rastrum_gl_shared)
   rastrum_test(glu_rastrum_gl_tests SOURCES rastrum_gl_test.cpp quadric_case.cpp render_scene.cpp

@@ -1,6 +1,6 @@
 /*
- * rastrum GLU: the OpenGL Utility Library 1.3 (matrix helpers, projection, error strings
- * and quadrics), written in terms of OpenGL 1.1 calls alone.
+ * rastrum GLU: the OpenGL Utility Library 1.3 (matrix helpers, projection, error strings,
+ * quadrics and the polygon tessellator), written in terms of OpenGL 1.1 calls alone.
  *
  * Every GLU 1.3 token is defined so that programs written for GLU compile; the functions
  * declared below are those this library provides. Link with -lrastrum-glu (pkg-config
@@ -207,7 +207,7 @@ extern "C" {
 /* The largest coordinate the tessellator accepts. */
 #define GLU_TESS_MAX_COORD 1.0e150
 
-/* Opaque objects. Only quadrics are made by this library. */
+/* Opaque objects. Quadrics and tessellators are made by this library. */
 typedef struct GLUquadric GLUquadric;
 typedef struct GLUnurbs GLUnurbs;
 typedef struct GLUtesselator GLUtesselator;
@@ -269,6 +269,28 @@ RASTRUM_GLU_API void GLAPIENTRY gluDisk(GLUquadric* quad, GLdouble inner, GLdoub
 RASTRUM_GLU_API void GLAPIENTRY gluPartialDisk(GLUquadric* quad, GLdouble inner, GLdouble outer,
                                                GLint slices, GLint loops, GLdouble start,
                                                GLdouble sweep);
+
+/* Tessellation: polygons with holes and self-intersections, cut into triangles (or their
+ * boundary) under a winding rule, delivered through callbacks. */
+RASTRUM_GLU_API GLUtesselator* GLAPIENTRY gluNewTess(void);
+RASTRUM_GLU_API void GLAPIENTRY gluDeleteTess(GLUtesselator* tess);
+RASTRUM_GLU_API void GLAPIENTRY gluTessBeginPolygon(GLUtesselator* tess, GLvoid* data);
+RASTRUM_GLU_API void GLAPIENTRY gluTessBeginContour(GLUtesselator* tess);
+RASTRUM_GLU_API void GLAPIENTRY gluTessVertex(GLUtesselator* tess, GLdouble* location,
+                                              GLvoid* data);
+RASTRUM_GLU_API void GLAPIENTRY gluTessEndContour(GLUtesselator* tess);
+RASTRUM_GLU_API void GLAPIENTRY gluTessEndPolygon(GLUtesselator* tess);
+RASTRUM_GLU_API void GLAPIENTRY gluTessCallback(GLUtesselator* tess, GLenum which,
+                                                _GLUfuncptr CallBackFunc);
+RASTRUM_GLU_API void GLAPIENTRY gluTessProperty(GLUtesselator* tess, GLenum which, GLdouble data);
+RASTRUM_GLU_API void GLAPIENTRY gluGetTessProperty(GLUtesselator* tess, GLenum which,
+                                                   GLdouble* data);
+RASTRUM_GLU_API void GLAPIENTRY gluTessNormal(GLUtesselator* tess, GLdouble valueX, GLdouble valueY,
+                                              GLdouble valueZ);
+/* GLU 1.1's polygon calls, kept for old programs; the contour type is ignored. */
+RASTRUM_GLU_API void GLAPIENTRY gluBeginPolygon(GLUtesselator* tess);
+RASTRUM_GLU_API void GLAPIENTRY gluNextContour(GLUtesselator* tess, GLenum type);
+RASTRUM_GLU_API void GLAPIENTRY gluEndPolygon(GLUtesselator* tess);
 
 #ifdef __cplusplus
 }
