@@ -356,6 +356,24 @@ TEST(Tessellator, RandomGridPolygonsEveryRule) {
   }
 }
 
+TEST(Tessellator, RandomRealPolygonsEveryRule) {
+  // Coordinates that are not on a grid: every crossing vertex is rounded.
+  std::mt19937 rng(4321);
+  std::uniform_real_distribution<double> coord(0, 1);
+  std::uniform_int_distribution<int> count(3, 12), contours(1, 3);
+  for (int i = 0; i < 1000; ++i) {
+    Contours c(contours(rng));
+    for (auto& contour : c) {
+      const int n = count(rng);
+      for (int k = 0; k < n; ++k) contour.push_back({{coord(rng), coord(rng), 0}});
+    }
+    for (GLenum rule : kRules) {
+      check_coverage(c, rule, rng, 0, 1, 40, "real polygon " + std::to_string(i));
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
 TEST(Tessellator, NestedStarsWithHolesEveryRule) {
   std::mt19937 rng(99);
   std::bernoulli_distribution coin(0.5);
