@@ -67,6 +67,8 @@ set(GL_CORPUS_PROGRAMS
   scene_graph
   scissor
   shading_flat_smooth
+  tess_boundary
+  tess_star_holes
   vertex_arrays
   vertex_variants
   viewport_depth_range
