@@ -36,16 +36,16 @@ void two_sum(double a, double b, double& s, double& e) {
   e = (a - (s - bv)) + (b - bv);
 }
 
-// Adds b to the nonoverlapping expansion e (increasing magnitude), in place.
-void grow(std::vector<double>& e, double b) {
+// Adds b to the nonoverlapping expansion e[0..n) (increasing magnitude), in place.
+void grow(double* e, int& n, double b) {
   double q = b;
-  for (double& c : e) {
+  for (int i = 0; i < n; ++i) {
     double s, err;
-    two_sum(q, c, s, err);
-    c = err;
+    two_sum(q, e[i], s, err);
+    e[i] = err;
     q = s;
   }
-  e.push_back(q);
+  e[n++] = q;
 }
 
 int exact_orient(double ax, double ay, double bx, double by, double cx, double cy) {
@@ -56,21 +56,21 @@ int exact_orient(double ax, double ay, double bx, double by, double cx, double c
   two_sum(cy, -ay, d[1][0], d[1][1]);
   two_sum(by, -ay, d[2][0], d[2][1]);
   two_sum(cx, -ax, d[3][0], d[3][1]);
-  std::vector<double> sum;
-  sum.reserve(40);
+  double sum[16];
+  int n = 0;
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 2; ++j) {
       const double p = d[0][i] * d[1][j];
-      grow(sum, p);
-      grow(sum, std::fma(d[0][i], d[1][j], -p));
+      grow(sum, n, p);
+      grow(sum, n, std::fma(d[0][i], d[1][j], -p));
       const double q = d[2][i] * d[3][j];
-      grow(sum, -q);
-      grow(sum, -std::fma(d[2][i], d[3][j], -q));
+      grow(sum, n, -q);
+      grow(sum, n, -std::fma(d[2][i], d[3][j], -q));
     }
   }
-  for (auto it = sum.rbegin(); it != sum.rend(); ++it) {
-    if (*it > 0) return 1;
-    if (*it < 0) return -1;
+  for (int i = n - 1; i >= 0; --i) {
+    if (sum[i] > 0) return 1;
+    if (sum[i] < 0) return -1;
   }
   return 0;
 }
@@ -748,7 +748,9 @@ class Tessellator {
         continue;
       }
       r = c;
-      if (++tried >= 2 * n) relaxed = true;  // no ear anywhere (rounding): force progress
+      ++tried;
+      if (tried >= 2 * n) relaxed = true;  // no ear anywhere (rounding): force progress
+      if (tried >= 4 * n) return;          // nothing convex left: no area to cut
     }
   }
 };

@@ -365,10 +365,41 @@ TEST(Tessellator, RandomRealPolygonsEveryRule) {
     Contours c(contours(rng));
     for (auto& contour : c) {
       const int n = count(rng);
-      for (int k = 0; k < n; ++k) contour.push_back({{coord(rng), coord(rng), 0}});
+      for (int k = 0; k < n; ++k)
+        contour.push_back({{coord(rng), coord(rng), 0}});
     }
     for (GLenum rule : kRules) {
       check_coverage(c, rule, rng, 0, 1, 40, "real polygon " + std::to_string(i));
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
+TEST(Tessellator, LargeTangledPolygonsEveryRule) {
+  // Long random contours: hundreds of crossings each, several through nearly one point.
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> coord(0, 1);
+  for (int i = 0; i < 80; ++i) {
+    Contours c(1 + i % 2);
+    for (auto& contour : c) {
+      const int n = 20 + static_cast<int>(rng() % 40);
+      for (int k = 0; k < n; ++k)
+        contour.push_back({{coord(rng), coord(rng), 0}});
+    }
+    for (GLenum rule : kRules) {
+      check_coverage(c, rule, rng, 0, 1, 100, "tangle " + std::to_string(i));
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
+TEST(Tessellator, OverlappingEdgesOnATinyGridEveryRule) {
+  // On a 3 x 3 grid nearly every edge overlaps another, runs through vertices or retraces.
+  std::mt19937 rng(31);
+  for (int i = 0; i < 1500; ++i) {
+    const Contours c = random_grid_polygon(rng, 2);
+    for (GLenum rule : kRules) {
+      check_coverage(c, rule, rng, -0.5, 2.5, 30, "tiny grid " + std::to_string(i));
       if (HasFatalFailure()) return;
     }
   }
