@@ -19,7 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -102,6 +102,55 @@ struct Edge {
   int a, b;
 };
 
+// Node ids by exact position: open addressing over the coordinates' bits. (A std::map
+// would do, but its out-of-line members would be exported from the library.)
+class PointIndex {
+ public:
+  int find(double x, double y) const {
+    if (slots_.empty()) return -1;
+    for (std::size_t i = hash(x, y) & mask_;; i = (i + 1) & mask_) {
+      const Slot& s = slots_[i];
+      if (s.id < 0) return -1;
+      if (s.x == x && s.y == y) return s.id;
+    }
+  }
+  void insert(double x, double y, int id) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    for (std::size_t i = hash(x, y) & mask_;; i = (i + 1) & mask_) {
+      if (slots_[i].id < 0) {
+        slots_[i] = {x, y, id};
+        ++size_;
+        return;
+      }
+    }
+  }
+
+ private:
+  struct Slot {
+    double x, y;
+    int id;
+  };
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0, size_ = 0;
+
+  static std::size_t hash(double x, double y) {
+    std::uint64_t a, b;
+    std::memcpy(&a, &x, sizeof a);
+    std::memcpy(&b, &y, sizeof b);
+    std::uint64_t h = a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull + (a << 6));
+    h ^= h >> 29;
+    return static_cast<std::size_t>(h * 0xBF58476D1CE4E5B9ull);
+  }
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(old.empty() ? 64 : old.size() * 2, Slot{0, 0, -1});
+    mask_ = slots_.size() - 1;
+    size_ = 0;
+    for (const Slot& s : old)
+      if (s.id >= 0) insert(s.x, s.y, s.id);
+  }
+};
+
 // The most rounds of splitting; each settles the crossings its rounded points made.
 constexpr int kMaxRounds = 12;
 
@@ -127,7 +176,7 @@ class Tessellator {
   const Options& options_;
   Sink& sink_;
   std::vector<Node> nodes_;
-  std::map<std::pair<double, double>, int> node_at_;
+  PointIndex node_at_;
   std::vector<Edge> edges_;
   // Merged pieces: a is lexicographically below b, count the net edges from a to b.
   struct Piece {
@@ -144,10 +193,13 @@ class Tessellator {
   int node_for(P p, const double xyz[3], void* data, bool* created) {
     p.x += 0.0;  // -0 and +0 are one point
     p.y += 0.0;
-    auto [it, inserted] = node_at_.try_emplace({p.x, p.y}, static_cast<int>(nodes_.size()));
-    if (inserted) nodes_.push_back({p, {xyz[0], xyz[1], xyz[2]}, data});
-    if (created) *created = inserted;
-    return it->second;
+    const int found = node_at_.find(p.x, p.y);
+    if (created) *created = found < 0;
+    if (found >= 0) return found;
+    const int id = static_cast<int>(nodes_.size());
+    nodes_.push_back({p, {xyz[0], xyz[1], xyz[2]}, data});
+    node_at_.insert(p.x, p.y, id);
+    return id;
   }
 
   void project(const std::vector<std::vector<InputVertex>>& contours) {
@@ -255,8 +307,8 @@ class Tessellator {
     const double hiy = std::min(std::max(p0.y, p1.y), std::max(q0.y, q1.y));
     p.x = std::clamp(p.x, lox, hix);
     p.y = std::clamp(p.y, loy, hiy);
-    auto found = node_at_.find({p.x + 0.0, p.y + 0.0});
-    if (found != node_at_.end()) return found->second;
+    const int found = node_at_.find(p.x + 0.0, p.y + 0.0);
+    if (found >= 0) return found;
     // Each edge gives half the weight, split between its ends by the parameter.
     const float weights[4] = {static_cast<float>((1 - s) / 2), static_cast<float>(s / 2),
                               static_cast<float>((1 - t) / 2), static_cast<float>(t / 2)};
@@ -355,17 +407,25 @@ class Tessellator {
   }
 
   void merge_pieces() {
-    std::map<std::pair<int, int>, int> count;
+    // Each edge as (lower end, upper end, +1 or -1), sorted so that coincident ones meet.
+    std::vector<Piece> all;
+    all.reserve(edges_.size());
     for (const Edge& e : edges_) {
       if (e.a == e.b) continue;
       if (lex_less(at(e.a), at(e.b))) {
-        count[{e.a, e.b}] += 1;
+        all.push_back({e.a, e.b, 1});
       } else {
-        count[{e.b, e.a}] -= 1;
+        all.push_back({e.b, e.a, -1});
       }
     }
-    for (const auto& [key, c] : count) {
-      if (c != 0) pieces_.push_back({key.first, key.second, c});
+    std::sort(all.begin(), all.end(),
+              [](const Piece& p, const Piece& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
+    for (std::size_t i = 0; i < all.size();) {
+      Piece merged = all[i];
+      merged.count = 0;
+      for (; i < all.size() && all[i].a == merged.a && all[i].b == merged.b; ++i)
+        merged.count += all[i].count;
+      if (merged.count != 0) pieces_.push_back(merged);
     }
   }
 
