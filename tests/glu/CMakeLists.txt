@@ -26,8 +26,17 @@ target_compile_definitions(glu_tests
   PRIVATE GLU_REFERENCE_RENDER="$<TARGET_FILE:glu_reference_render>")
 add_dependencies(glu_tests glu_reference_render)
 
-# The tessellator against its own oracles (winding numbers, exact areas and signs).
+# The tessellator against its own oracles (winding numbers, exact areas and signs) and
+# against Mesa's, which runs in a reference program (the regions must agree, not the
+# triangles).
+add_executable(glu_reference_tess reference_tess.cpp)
+target_link_libraries(glu_reference_tess PRIVATE ${MESA_GLU_LIBRARY} PkgConfig::OSMESA)
+rastrum_warnings(glu_reference_tess)
+
 rastrum_test(glu_tess_tests SOURCES tess_test.cpp LIBS rastrum_glu_objects PkgConfig::OSMESA gmpxx gmp)
+target_compile_definitions(glu_tess_tests
+  PRIVATE GLU_REFERENCE_TESS="$<TARGET_FILE:glu_reference_tess>")
+add_dependencies(glu_tess_tests glu_reference_tess)
 
 # The same pictures through librastrum-glu.so over rastrum's own GL library.
 if(TARGET rastrum_gl_shared)

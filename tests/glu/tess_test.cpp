@@ -1,20 +1,26 @@
 // The GLU tessellator against independent oracles: the winding number of sample points
-// computed directly from the contours, exact areas in integer arithmetic, and the boundary
-// loops' own winding numbers; plus the call sequence, properties and bad input.
+// computed directly from the contours, exact areas in integer arithmetic, the boundary
+// loops' own winding numbers and Mesa's libGLU (in a reference program); plus the call
+// sequence, properties and bad input.
 #include <GL/glu.h>
 #include <gmpxx.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <limits>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "glu/reference_process.hpp"
 #include "glu/tess_p.hpp"
 
 namespace {
@@ -809,6 +815,185 @@ TEST(Tessellator, ManyVerticesFinish) {
   Tess t;
   run(t.t, c, r);
   EXPECT_EQ(r.triangles.size(), 2500u);
+}
+
+}  // namespace
+
+namespace {
+
+// --- against Mesa's libGLU --------------------------------------------------------------
+
+struct MesaResult {
+  std::vector<std::array<double, 6>> triangles;
+  std::vector<std::vector<double>> loops;  // x, y pairs
+  std::vector<unsigned> errors;
+};
+
+std::string hex(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%a", v);
+  return buffer;
+}
+
+std::vector<MesaResult> run_mesa(const std::vector<Contours>& cases, GLenum rule, bool boundary,
+                                 std::string& error) {
+  std::ostringstream input;
+  for (const Contours& c : cases) {
+    input << "poly " << rule << ' ' << (boundary ? 1 : 0) << ' ' << c.size();
+    for (const auto& contour : c) {
+      input << ' ' << contour.size();
+      for (const Vtx& v : contour)
+        input << ' ' << hex(v.xyz[0]) << ' ' << hex(v.xyz[1]);
+    }
+    input << '\n';
+  }
+  const std::string output = glu_test::run_reference(GLU_REFERENCE_TESS, input.str(), error);
+  std::vector<MesaResult> results(1);
+  std::istringstream in(output);
+  std::string word;
+  while (in >> word) {
+    if (word == "end") {
+      results.emplace_back();
+    } else if (word == "tri") {
+      std::array<double, 6> t{};
+      for (double& v : t) {
+        std::string s;
+        in >> s;
+        v = std::strtod(s.c_str(), nullptr);
+      }
+      results.back().triangles.push_back(t);
+    } else if (word == "loop") {
+      std::size_t n = 0;
+      in >> n;
+      std::vector<double> loop(2 * n);
+      for (double& v : loop) {
+        std::string s;
+        in >> s;
+        v = std::strtod(s.c_str(), nullptr);
+      }
+      results.back().loops.push_back(loop);
+    } else if (word == "error") {
+      unsigned e = 0;
+      in >> e;
+      results.back().errors.push_back(e);
+    }
+  }
+  results.pop_back();
+  return results;
+}
+
+int mesa_covering(const MesaResult& m, double x, double y) {
+  int n = 0;
+  for (const auto& t : m.triangles) {
+    const double a[2] = {t[0], t[1]}, b[2] = {t[2], t[3]}, c[2] = {t[4], t[5]};
+    if (cross3(a, b, x, y) > 0 && cross3(b, c, x, y) > 0 && cross3(c, a, x, y) > 0) ++n;
+  }
+  return n;
+}
+
+bool near_mesa_edges(const MesaResult& m, double x, double y, double eps) {
+  for (const auto& t : m.triangles) {
+    const double p[3][2] = {{t[0], t[1]}, {t[2], t[3]}, {t[4], t[5]}};
+    for (int i = 0; i < 3; ++i)
+      if (line_distance(p[i], p[(i + 1) % 3], x, y) < eps) return true;
+  }
+  return false;
+}
+
+long long mesa_loops_winding(const MesaResult& m, double x, double y) {
+  Contours c;
+  for (const auto& loop : m.loops) {
+    c.emplace_back();
+    for (std::size_t i = 0; i + 1 < loop.size(); i += 2)
+      c.back().push_back({{loop[i], loop[i + 1], 0}});
+  }
+  return winding(c, x, y);
+}
+
+// The same polygons through both libraries: the regions covered (and the boundary loops'
+// winding) must agree at sample points away from edges. Where they do not, rastrum's must
+// be the one the winding number computed from the contours gives; Mesa's own output is
+// allowed to be wrong at a few points (it overlaps itself on some tangled polygons).
+void compare_with_mesa(const std::vector<Contours>& cases, double lo, double hi, int samples,
+                       const std::string& what) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> coord(lo, hi);
+  int compared = 0, mesa_wrong = 0;
+  for (GLenum rule : kRules) {
+    for (bool boundary : {false, true}) {
+      std::string error;
+      const std::vector<MesaResult> mesa = run_mesa(cases, rule, boundary, error);
+      ASSERT_TRUE(error.empty()) << error;
+      ASSERT_EQ(mesa.size(), cases.size());
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        Contours c = cases[i];
+        Recording r;
+        Tess t;
+        gluTessNormal(t.t, 0, 0, 1);
+        gluTessProperty(t.t, GLU_TESS_WINDING_RULE, rule);
+        gluTessProperty(t.t, GLU_TESS_BOUNDARY_ONLY, boundary);
+        run(t.t, c, r);
+        ASSERT_EQ(r.errors.size(), mesa[i].errors.size()) << what << " " << i;
+        for (int s = 0; s < samples; ++s) {
+          const double x = coord(rng), y = coord(rng);
+          if (near_edges(c, r.triangles, x, y, 1e-7) || near_mesa_edges(mesa[i], x, y, 1e-7))
+            continue;
+          const long long ours =
+              boundary ? loops_winding(r.loops, x, y) : covering(r.triangles, x, y);
+          const long long theirs =
+              boundary ? mesa_loops_winding(mesa[i], x, y) : mesa_covering(mesa[i], x, y);
+          ++compared;
+          if (ours == theirs) continue;
+          const bool inside = rule_inside(rule, winding(c, x, y));
+          ASSERT_EQ(ours, inside ? 1 : 0)
+              << what << " " << i << " rule " << rule << " at " << x << ", " << y;
+          ++mesa_wrong;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, samples * static_cast<int>(cases.size()) * 5);
+  EXPECT_LE(mesa_wrong * 1000, compared) << what;
+  std::printf("%s: %d points compared, Mesa's output wrong at %d\n", what.c_str(), compared,
+              mesa_wrong);
+}
+
+TEST(TessellatorAgainstMesa, RandomGridPolygons) {
+  std::mt19937 rng(8080);
+  std::vector<Contours> cases;
+  for (int i = 0; i < 400; ++i)
+    cases.push_back(random_grid_polygon(rng, i % 2 ? 12 : 5));
+  compare_with_mesa(cases, -0.5, 12.5, 50, "grid polygon");
+}
+
+TEST(TessellatorAgainstMesa, RandomRealPolygons) {
+  std::mt19937 rng(9090);
+  std::uniform_real_distribution<double> coord(0, 1);
+  std::vector<Contours> cases;
+  for (int i = 0; i < 300; ++i) {
+    Contours c(1 + i % 3);
+    for (auto& contour : c) {
+      const int n = 3 + static_cast<int>(rng() % 15);
+      for (int k = 0; k < n; ++k)
+        contour.push_back({{coord(rng), coord(rng), 0}});
+    }
+    cases.push_back(c);
+  }
+  compare_with_mesa(cases, 0, 1, 50, "real polygon");
+}
+
+TEST(TessellatorAgainstMesa, NestedStars) {
+  std::mt19937 rng(6060);
+  std::bernoulli_distribution coin(0.5);
+  std::vector<Contours> cases;
+  for (int i = 0; i < 200; ++i) {
+    Contours c;
+    c.push_back(star(rng, 50, 50, 30, 48, 5 + i % 20, true));
+    c.push_back(star(rng, 50, 50, 12, 25, 3 + i % 11, coin(rng)));
+    if (i % 2) c.push_back(star(rng, 35 + i % 30, 45, 5, 30, 4 + i % 9, coin(rng)));
+    cases.push_back(c);
+  }
+  compare_with_mesa(cases, 0, 100, 50, "stars");
 }
 
 }  // namespace
