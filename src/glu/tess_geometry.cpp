@@ -444,42 +444,74 @@ class Tessellator {
     }
   }
 
-  // The winding number just left of piece k (directed from its lexicographically lower end),
-  // counted along a ray from just past its lower end towards its left. Vertical pieces are
-  // handled in the frame turned a quarter clockwise, where they run along x (orientation is
-  // the same in both frames).
-  long long winding_left(std::size_t k) const {
-    const Piece& s = pieces_[k];
-    const bool turned = at(s.a).x == at(s.b).x;
-    auto fr = [&](int n) { return turned ? P{at(n).y, -at(n).x} : at(n); };
-    const P a = fr(s.a), b = fr(s.b);
-    long long w = 0;
-    for (std::size_t i = 0; i < pieces_.size(); ++i) {
-      if (i == k) continue;
-      const Piece& e = pieces_[i];
-      P e0 = fr(e.a), e1 = fr(e.b);
-      long long c = e.count;
-      if (lex_less(e1, e0)) std::swap(e0, e1), c = -c;
-      // The ray runs at x = a.x + epsilon: e must span it.
-      if (!(e0.x <= a.x && a.x < e1.x)) continue;
-      bool above;
-      if (e0.x < a.x) {
-        const int o = orient(e0, e1, a);
-        above = o != 0 ? o < 0 : orient(a, b, e1) > 0;
-      } else if (e0.y != a.y) {
-        above = e0.y > a.y;
-      } else {
-        above = orient(a, b, e1) > 0;
+  // The winding number just left of each piece (directed from its lexicographically lower
+  // end), counted along a ray from just past its lower end towards its left. Vertical pieces
+  // are handled in the frame turned a quarter clockwise, where they run along x (orientation
+  // is the same in both frames). A sweep over x keeps the pieces the rays can meet.
+  std::vector<long long> windings_left() const {
+    std::vector<long long> w(pieces_.size(), 0);
+    struct Span {
+      P e0, e1;
+      long long count;
+    };
+    for (const bool turned : {false, true}) {
+      auto fr = [&](int n) { return turned ? P{at(n).y, -at(n).x} : at(n); };
+      // Rays start from the pieces vertical in the original frame only when turned.
+      std::vector<int> queries;
+      std::vector<Span> spans;
+      std::vector<int> span_piece;
+      for (std::size_t i = 0; i < pieces_.size(); ++i) {
+        const Piece& e = pieces_[i];
+        const bool vertical = at(e.a).x == at(e.b).x;
+        if (vertical == turned) queries.push_back(static_cast<int>(i));
+        P e0 = fr(e.a), e1 = fr(e.b);
+        long long c = e.count;
+        if (lex_less(e1, e0)) std::swap(e0, e1), c = -c;
+        if (e0.x == e1.x) continue;  // along the ray's direction: never crossed
+        spans.push_back({e0, e1, c});
+        span_piece.push_back(static_cast<int>(i));
       }
-      // An upward ray crossing an edge that runs towards +x leaves its left side.
-      if (above) w -= c;
+      std::vector<int> by_start(spans.size());
+      for (std::size_t i = 0; i < by_start.size(); ++i)
+        by_start[i] = static_cast<int>(i);
+      std::sort(by_start.begin(), by_start.end(),
+                [&](int i, int j) { return spans[i].e0.x < spans[j].e0.x; });
+      std::sort(queries.begin(), queries.end(),
+                [&](int i, int j) { return fr(pieces_[i].a).x < fr(pieces_[j].a).x; });
+      std::vector<int> active;
+      std::size_t next = 0;
+      for (const int k : queries) {
+        const P a = fr(pieces_[k].a), b = fr(pieces_[k].b);
+        // The ray runs at x = a.x + epsilon: a span must start at or before a.x and end after.
+        while (next < by_start.size() && spans[by_start[next]].e0.x <= a.x)
+          active.push_back(by_start[next++]);
+        std::erase_if(active, [&](int i) { return spans[i].e1.x <= a.x; });
+        long long sum = 0;
+        for (const int i : active) {
+          if (span_piece[i] == k) continue;
+          const Span& e = spans[i];
+          bool above;
+          if (e.e0.x < a.x) {
+            const int o = orient(e.e0, e.e1, a);
+            above = o != 0 ? o < 0 : orient(a, b, e.e1) > 0;
+          } else if (e.e0.y != a.y) {
+            above = e.e0.y > a.y;
+          } else {
+            above = orient(a, b, e.e1) > 0;
+          }
+          // An upward ray crossing an edge that runs towards +x leaves its left side.
+          if (above) sum -= e.count;
+        }
+        w[k] = sum;
+      }
     }
     return w;
   }
 
   void find_boundary() {
+    const std::vector<long long> left_of_piece = windings_left();
     for (std::size_t k = 0; k < pieces_.size(); ++k) {
-      const long long left = winding_left(k);
+      const long long left = left_of_piece[k];
       const long long right = left - pieces_[k].count;
       const bool in_left = inside(left), in_right = inside(right);
       if (in_left == in_right) continue;
