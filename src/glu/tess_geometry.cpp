@@ -781,11 +781,14 @@ class Tessellator {
   bool is_ear(int b, int start) const {
     const int a = ring_[b].prev, c = ring_[b].next;
     const P pa = at(ring_[a].node), pb = at(ring_[b].node), pc = at(ring_[c].node);
+    const double lox = std::min({pa.x, pb.x, pc.x}), hix = std::max({pa.x, pb.x, pc.x});
+    const double loy = std::min({pa.y, pb.y, pc.y}), hiy = std::max({pa.y, pb.y, pc.y});
     int r = start;
     do {
-      if (r != a && r != b && r != c) {
-        const int n = ring_[r].node;
-        const P p = at(n);
+      const int n = ring_[r].node;
+      const P p = at(n);
+      // Outside the triangle's box a vertex is neither in it nor one of its corners.
+      if (r != a && r != b && r != c && p.x >= lox && p.x <= hix && p.y >= loy && p.y <= hiy) {
         const P pp = at(ring_[ring_[r].prev].node), pn = at(ring_[ring_[r].next].node);
         if (n == ring_[a].node || n == ring_[b].node || n == ring_[c].node) {
           // Another visit of a corner: its edges must stay out of the corner.
