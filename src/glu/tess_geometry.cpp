@@ -309,7 +309,14 @@ class Tessellator {
     p.y = std::clamp(p.y, loy, hiy);
     const int found = node_at_.find(p.x + 0.0, p.y + 0.0);
     if (found >= 0) return found;
-    // Each edge gives half the weight, split between its ends by the parameter.
+    // Each edge gives half the weight, split between its ends by where the (rounded) point
+    // falls along it: nearly parallel edges make s and t themselves unreliable.
+    auto along = [&](P a, long double dx, long double dy) {
+      const long double len2 = dx * dx + dy * dy;
+      return std::clamp<long double>(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0, 1);
+    };
+    s = along(p0, rx, ry);
+    t = along(q0, sx, sy);
     const float weights[4] = {static_cast<float>((1 - s) / 2), static_cast<float>(s / 2),
                               static_cast<float>((1 - t) / 2), static_cast<float>(t / 2)};
     const Node* ends[4] = {&nodes_[e.a], &nodes_[e.b], &nodes_[f.a], &nodes_[f.b]};

@@ -411,6 +411,69 @@ TEST(Tessellator, OverlappingEdgesOnATinyGridEveryRule) {
   }
 }
 
+TEST(Tessellator, NearlyCollinearPolygonsEveryRule) {
+  // Vertices on a few lines, each moved by a few units in the last place: orientation is
+  // decided at the limit of double precision everywhere.
+  std::mt19937 rng(555);
+  std::uniform_real_distribution<double> t(0, 1);
+  std::uniform_int_distribution<int> ulps(-4, 4), count(3, 10);
+  for (int i = 0; i < 600; ++i) {
+    const double lines[3][4] = {
+        {0.1, 0.2, 0.9, 0.7}, {0.2, 0.9, 0.8, 0.1}, {0.05, 0.5, 0.95, 0.52}};
+    Contours c(1 + i % 2);
+    for (auto& contour : c) {
+      const int n = count(rng);
+      for (int k = 0; k < n; ++k) {
+        const double* l = lines[rng() % 3];
+        const double u = t(rng);
+        double x = l[0] + u * (l[2] - l[0]), y = l[1] + u * (l[3] - l[1]);
+        for (int s = ulps(rng); s != 0; s += s > 0 ? -1 : 1)
+          x = std::nextafter(x, s > 0 ? 2.0 : -2.0);
+        for (int s = ulps(rng); s != 0; s += s > 0 ? -1 : 1)
+          y = std::nextafter(y, s > 0 ? 2.0 : -2.0);
+        contour.push_back({{x, y, 0}});
+      }
+    }
+    for (GLenum rule : kRules) {
+      check_coverage(c, rule, rng, 0, 1, 40, "nearly collinear " + std::to_string(i));
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
+TEST(Tessellator, MixedScalesNeverBreak) {
+  // Coordinates from 1e-12 to 1e12 in one polygon, and polygons out of plane with a computed
+  // normal: whatever comes out must be well formed.
+  std::mt19937 rng(808);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 500; ++i) {
+    Contours c(1 + i % 3);
+    for (auto& contour : c) {
+      const int n = 3 + static_cast<int>(rng() % 8);
+      for (int k = 0; k < n; ++k) {
+        const double scale = std::pow(10.0, static_cast<int>(rng() % 25) - 12);
+        contour.push_back({{u(rng) * scale, u(rng) * scale, i % 2 ? u(rng) * scale : 0.0}});
+      }
+    }
+    for (GLenum rule : kRules) {
+      for (int boundary = 0; boundary < 2; ++boundary) {
+        Contours copy = c;
+        Recording r;
+        Tess t;
+        gluTessProperty(t.t, GLU_TESS_WINDING_RULE, rule);
+        gluTessProperty(t.t, GLU_TESS_BOUNDARY_ONLY, boundary);
+        run(t.t, copy, r);
+        ASSERT_FALSE(r.nested);
+        ASSERT_FALSE(r.in_primitive);
+        ASSERT_TRUE(r.errors.empty());
+        for (const Tri& tri : r.triangles)
+          for (const Vtx* v : tri.v)
+            ASSERT_NE(v, nullptr);
+      }
+    }
+  }
+}
+
 TEST(Tessellator, NestedStarsWithHolesEveryRule) {
   std::mt19937 rng(99);
   std::bernoulli_distribution coin(0.5);
