@@ -1,6 +1,6 @@
 /*
- * rastrum GLU: the OpenGL Utility Library 1.3 (matrix helpers, projection, error strings,
- * quadrics and the polygon tessellator), written in terms of OpenGL 1.1 calls alone.
+ * rastrum GLU: the OpenGL Utility Library 1.3 (matrix helpers, projection, error strings
+ * and quadrics), written in terms of OpenGL 1.1 calls alone.
  *
  * Every GLU 1.3 token is defined so that programs written for GLU compile; the functions
  * declared below are those this library provides. Link with -lrastrum-glu (pkg-config
@@ -207,7 +207,7 @@ extern "C" {
 /* The largest coordinate the tessellator accepts. */
 #define GLU_TESS_MAX_COORD 1.0e150
 
-/* Opaque objects. Quadrics and tessellators are made by this library. */
+/* Opaque objects. Only quadrics are made by this library. */
 typedef struct GLUquadric GLUquadric;
 typedef struct GLUnurbs GLUnurbs;
 typedef struct GLUtesselator GLUtesselator;
