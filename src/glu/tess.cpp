@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <new>
+#include <utility>
 #include <vector>
 
 #include "glu/glu_p.hpp"

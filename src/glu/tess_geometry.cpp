@@ -190,11 +190,10 @@ class Tessellator {
 
   const P& at(int n) const { return nodes_[n].p; }
 
-  int node_for(P p, const double xyz[3], void* data, bool* created) {
+  int node_for(P p, const double xyz[3], void* data) {
     p.x += 0.0;  // -0 and +0 are one point
     p.y += 0.0;
     const int found = node_at_.find(p.x, p.y);
-    if (created) *created = found < 0;
     if (found >= 0) return found;
     const int id = static_cast<int>(nodes_.size());
     nodes_.push_back({p, {xyz[0], xyz[1], xyz[2]}, data});
@@ -218,7 +217,7 @@ class Tessellator {
       int first = -1, previous = -1;
       for (const InputVertex& vertex : contour) {
         const P p{flip * vertex.xyz[u], vertex.xyz[v]};
-        const int node = node_for(p, vertex.xyz, vertex.data, nullptr);
+        const int node = node_for(p, vertex.xyz, vertex.data);
         if (first < 0) first = node;
         if (previous >= 0 && previous != node) edges_.push_back({previous, node});
         previous = node;
@@ -335,7 +334,7 @@ class Tessellator {
     xyz[(axis_ + 2) % 3] = p.y;
     void* made = sink_.combine(xyz, data, weights);
     if (!made) return -1;
-    return node_for(p, xyz, made, nullptr);
+    return node_for(p, xyz, made);
   }
 
   // Splits edges until no two cross and no vertex lies inside an edge. False when a crossing
@@ -624,7 +623,6 @@ class Tessellator {
   }
 
   void triangulate() {
-    std::vector<int> outer_ring;  // per loop: its ring's first vertex
     std::vector<int> group(loops_.size(), -1);
     std::vector<int> holes;
     std::vector<int> first(loops_.size(), -1);
