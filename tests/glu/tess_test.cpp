@@ -604,6 +604,29 @@ TEST(Tessellator, CombineReportsCrossingsWithWeights) {
   EXPECT_LT(r.worst_combine, 1e-12);
 }
 
+TEST(Tessellator, PentagramCrossesFiveTimes) {
+  Contours c(1);
+  for (int i = 0; i < 5; ++i) {
+    const double a = M_PI / 2 + 2 * M_PI * (2 * i) / 5;
+    c[0].push_back({{std::cos(a), std::sin(a), 0}});
+  }
+  for (GLenum rule : kRules) {
+    Contours copy = c;
+    Recording r;
+    Tess t;
+    gluTessProperty(t.t, GLU_TESS_WINDING_RULE, rule);
+    run(t.t, copy, r);
+    EXPECT_EQ(r.combines, 5);
+    // Odd: five points; nonzero and positive: the points and the middle pentagon; negative:
+    // nothing; abs_geq_two: the pentagon.
+    const std::size_t expected = rule == GLU_TESS_WINDING_ODD           ? 5
+                                 : rule == GLU_TESS_WINDING_NEGATIVE    ? 0
+                                 : rule == GLU_TESS_WINDING_ABS_GEQ_TWO ? 3
+                                                                        : 8;
+    EXPECT_EQ(r.triangles.size(), expected) << rule;
+  }
+}
+
 TEST(Tessellator, CombineInThreeDimensionsUsesTheWeights) {
   // A bow tie in the plane z = x + y: the weights give the crossing's z as well.
   Contours c = {{{{0, 0, 0}}, {{2, 2, 4}}, {{2, 0, 2}}, {{0, 2, 2}}}};
