@@ -73,6 +73,8 @@ set(GL_CORPUS_PROGRAMS
   scene_graph
   scissor
   shading_flat_smooth
+  tess_boundary
+  tess_star_holes
   texgen_sphere_map
   texture_1d_texgen
   texture_border_texels
