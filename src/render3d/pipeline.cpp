@@ -36,7 +36,12 @@ Result<Framebuffer> Framebuffer::create(int width, int height) {
   Framebuffer fb;
   fb.color_ = std::move(color.value());
   fb.depth_.assign(std::size_t(width) * std::size_t(height), kDepthMax);
+  fb.stencil_.assign(std::size_t(width) * std::size_t(height), 0);
   return fb;
+}
+
+void Framebuffer::clear_stencil(std::uint8_t value) {
+  std::fill(stencil_.begin(), stencil_.end(), value);
 }
 
 void Framebuffer::clear_depth(double d) {

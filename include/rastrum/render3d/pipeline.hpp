@@ -274,9 +274,19 @@ class Framebuffer {
   // glClearDepth(d), d clamped to [0, 1]: the buffer holds round(d * kDepthMax).
   void clear_depth(double d = 1.0);
 
+  // An 8-bit stencil buffer, rows bottom to top like the others.
+  static constexpr int kStencilBits = 8;
+  std::span<std::uint8_t> stencil() { return stencil_; }
+  std::span<const std::uint8_t> stencil() const { return stencil_; }
+  std::uint8_t stencil_at(int i, int j) const {
+    return stencil_[std::size_t(j) * std::size_t(width()) + std::size_t(i)];
+  }
+  void clear_stencil(std::uint8_t value = 0);
+
  private:
   Image color_;
   std::vector<std::uint32_t, CacheAlignedAllocator<std::uint32_t>> depth_;
+  std::vector<std::uint8_t, CacheAlignedAllocator<std::uint8_t>> stencil_;
 };
 
 // glClear: the colour and depth buffers, inside the scissor box when the scissor test is
