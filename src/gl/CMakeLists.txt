@@ -4,6 +4,7 @@ rastrum_module(gl
   SOURCES
     context.cpp
     context_state.cpp
+    context_stencil.cpp
     context_lists.cpp
     context_query.cpp
     context_eval.cpp

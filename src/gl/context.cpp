@@ -273,7 +273,7 @@ bool* capability_flag(Context::State& s, GLenum cap) {
     case GL_AUTO_NORMAL:
       return &v.auto_normal;
     case GL_STENCIL_TEST:
-      return &v.stencil_test;
+      return &v.rs.stencil.enabled;
     case GL_TEXTURE_GEN_S:
       return &v.texture_gen[0];
     case GL_TEXTURE_GEN_T:
@@ -701,13 +701,15 @@ void Context::Clear(GLbitfield mask) {
     s.set_error(GL_INVALID_VALUE);
     return;
   }
-  // There is no stencil or accumulation buffer: clearing one has no effect.
+  // There is no accumulation buffer: clearing it has no effect.
   render3d::ClearRequest request;
   request.color = (mask & GL_COLOR_BUFFER_BIT) != 0;
   request.depth = (mask & GL_DEPTH_BUFFER_BIT) != 0;
+  request.stencil = (mask & GL_STENCIL_BUFFER_BIT) != 0;
   request.color_value = s.server.clear_color;
   request.depth_value = s.server.clear_depth;
-  if (request.color || request.depth) {
+  request.stencil_value = std::uint8_t(s.server.clear_stencil & 0xFF);
+  if (request.color || request.depth || request.stencil) {
     s.renderer.clear(s.framebuffer, s.server.rs, request);
   }
 }

@@ -261,6 +261,23 @@ std::optional<Value> query(Context::State& s, GLenum pname) {
     case GL_DEPTH_BITS:
       return ints({double(render3d::Framebuffer::kDepthBits)});
     case GL_STENCIL_BITS:
+      return ints({double(render3d::Framebuffer::kStencilBits)});
+    case GL_STENCIL_FUNC:
+      return ints({double(compare_func_to(rs.stencil.func))});
+    case GL_STENCIL_REF:
+      return ints({double(rs.stencil.ref)});
+    case GL_STENCIL_VALUE_MASK:
+      return ints({double(v.stencil_value_mask)});
+    case GL_STENCIL_WRITEMASK:
+      return ints({double(v.stencil_write_mask)});
+    case GL_STENCIL_FAIL:
+      return ints({double(stencil_op_to(rs.stencil.fail))});
+    case GL_STENCIL_PASS_DEPTH_FAIL:
+      return ints({double(stencil_op_to(rs.stencil.depth_fail))});
+    case GL_STENCIL_PASS_DEPTH_PASS:
+      return ints({double(stencil_op_to(rs.stencil.depth_pass))});
+    case GL_STENCIL_CLEAR_VALUE:
+      return ints({double(v.clear_stencil)});
     case GL_INDEX_BITS:
     case GL_ACCUM_RED_BITS:
     case GL_ACCUM_GREEN_BITS:
@@ -491,7 +508,12 @@ void restore_groups(GLbitfield mask, const Server& from, Server& to) {
   if (mask & GL_ACCUM_BUFFER_BIT) {
     std::copy(std::begin(from.clear_accum), std::end(from.clear_accum), to.clear_accum);
   }
-  if (mask & GL_STENCIL_BUFFER_BIT) to.stencil_test = from.stencil_test;
+  if (mask & GL_STENCIL_BUFFER_BIT) {
+    t.stencil = f.stencil;
+    to.stencil_value_mask = from.stencil_value_mask;
+    to.stencil_write_mask = from.stencil_write_mask;
+    to.clear_stencil = from.clear_stencil;
+  }
   if (mask & GL_VIEWPORT_BIT) {
     to.viewport = from.viewport;
     t.viewport = f.viewport;
@@ -531,7 +553,7 @@ void restore_groups(GLbitfield mask, const Server& from, Server& to) {
     t.polygon_smooth = f.polygon_smooth;
     t.polygon_stipple_enabled = f.polygon_stipple_enabled;
     t.scissor.enabled = f.scissor.enabled;
-    to.stencil_test = from.stencil_test;
+    t.stencil.enabled = f.stencil.enabled;
     to.texture_1d = from.texture_1d;
     to.texture_2d = from.texture_2d;
     to.texture_gen = from.texture_gen;

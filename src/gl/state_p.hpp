@@ -65,7 +65,10 @@ struct Server {
          fog_hint = GL_DONT_CARE;
   // Capabilities that change nothing in this part of the front end but are GL state.
   bool dither = true, texture_1d = false, texture_2d = false, auto_normal = false;
-  bool stencil_test = false, index_logic_op = false;
+  bool index_logic_op = false;
+  // glStencilFunc's and glStencilMask's masks as given (the pipeline keeps their low 8 bits).
+  GLuint stencil_value_mask = 0xFFFFFFFFu, stencil_write_mask = 0xFFFFFFFFu;
+  GLint clear_stencil = 0;
   std::array<bool, 4> texture_gen{};
   GLuint list_base = 0;
   GLenum draw_buffer = GL_BACK, read_buffer = GL_BACK;
@@ -196,6 +199,7 @@ inline bool record(Context::State& s, ListOp op) {
 std::optional<render3d::CompareFunc> compare_func_from(GLenum e);
 GLenum compare_func_to(render3d::CompareFunc f);
 std::optional<render3d::Primitive> primitive_from(GLenum e);
+GLenum stencil_op_to(render3d::StencilOp op);
 
 // The flag behind a glEnable capability, or null for an unknown one.
 bool* capability_flag(Context::State& s, GLenum cap);

@@ -395,6 +395,18 @@ void glFogiv(GLenum pname, const GLint* params) {
 void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha) {
   RASTRUM_GL_CALL(ClearColor(red, green, blue, alpha));
 }
+void glStencilFunc(GLenum func, GLint ref, GLuint mask) {
+  RASTRUM_GL_CALL(StencilFunc(func, ref, mask));
+}
+void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
+  RASTRUM_GL_CALL(StencilOp(fail, zfail, zpass));
+}
+void glStencilMask(GLuint mask) {
+  RASTRUM_GL_CALL(StencilMask(mask));
+}
+void glClearStencil(GLint s) {
+  RASTRUM_GL_CALL(ClearStencil(s));
+}
 void glClearDepth(GLclampd depth) {
   RASTRUM_GL_CALL(ClearDepth(depth));
 }

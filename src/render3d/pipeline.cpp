@@ -55,9 +55,10 @@ namespace {
 // and for each buffer whether it is written and with what.
 struct ClearOp {
   std::int64_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool color = false, depth = false;
+  bool color = false, depth = false, stencil = false;
   std::uint32_t color_word = 0, color_mask = 0, depth_value = 0;
-  bool empty() const { return x0 >= x1 || y0 >= y1 || (!color && !depth); }
+  std::uint8_t stencil_value = 0, stencil_mask = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1 || (!color && !depth && !stencil); }
 };
 
 ClearOp make_clear_op(const Framebuffer& target, const RenderState& state,
@@ -75,6 +76,9 @@ ClearOp make_clear_op(const Framebuffer& target, const RenderState& state,
   c.color_mask = detail::color_write_mask(state.color_mask);
   c.color = request.color && c.color_mask != 0;
   c.depth = request.depth && state.depth_mask;
+  c.stencil = request.stencil && state.stencil.write_mask != 0;
+  c.stencil_value = request.stencil_value;
+  c.stencil_mask = state.stencil.write_mask;
   const RgbaF& v = request.color_value;
   c.color_word = std::bit_cast<std::uint32_t>(
       Rgba8{detail::unorm8(v.r), detail::unorm8(v.g), detail::unorm8(v.b), detail::unorm8(v.a)});
@@ -98,6 +102,13 @@ void apply_clear(Framebuffer& target, const ClearOp& c, PixelRect box, bool keep
     const std::size_t first = std::size_t(y0) * width, count = std::size_t(y1 - y0) * width;
     if (c.color) detail::fill_words(words + first, count, c.color_word);
     if (c.depth) detail::fill_words(target.depth().data() + first, count, c.depth_value);
+    if (c.stencil && c.stencil_mask == 0xFF) {
+      std::fill_n(target.stencil().data() + first, count, c.stencil_value);
+    } else if (c.stencil) {
+      std::uint8_t* st = target.stencil().data() + first;
+      for (std::size_t k = 0; k < count; ++k)
+        st[k] = std::uint8_t((st[k] & ~c.stencil_mask) | (c.stencil_value & c.stencil_mask));
+    }
     return;
   }
   const auto fill = [&](std::uint32_t* row, std::uint32_t value) {
@@ -123,6 +134,11 @@ void apply_clear(Framebuffer& target, const ClearOp& c, PixelRect box, bool keep
       }
     }
     if (c.depth) fill(target.depth().data() + std::size_t(j) * width, c.depth_value);
+    if (c.stencil) {
+      std::uint8_t* row = target.stencil().data() + std::size_t(j) * width;
+      for (std::int64_t i = x0; i < x1; ++i)
+        row[i] = std::uint8_t((row[i] & ~c.stencil_mask) | (c.stencil_value & c.stencil_mask));
+    }
   }
 #if defined(__SSE2__)
   if (!keep_in_cache) _mm_sfence();  // streamed stores are ordered before the clear ends
@@ -595,7 +611,9 @@ void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
     fragment.tex_width = float(base.width);
     fragment.tex_height = float(t.dimensions == 1 ? 1 : base.height);
   }
-  fragment.general = textured || s.fog.enabled || o.alpha_test || o.blend || o.logic ||
+  fragment.stencil = s.stencil;
+  fragment.stencil.ref = std::clamp(s.stencil.ref, 0, 255);
+  fragment.general = textured || s.stencil.enabled || s.fog.enabled || o.alpha_test || o.blend || o.logic ||
                      o.write_mask != 0xFFFFFFFFu || fragment.polygon_stipple != nullptr ||
                      fragment.line_stipple || offset || unfilled || s.point_smooth ||
                      s.line_smooth || s.polygon_smooth;

@@ -501,6 +501,56 @@ inline void to_floats(Rgba8 c, float (&out)[4]) {
   out[3] = c.a / 255.0f;
 }
 
+inline std::uint8_t stencil_result(StencilOp op, std::uint8_t v, std::uint8_t ref) {
+  switch (op) {
+    case StencilOp::keep:
+      return v;
+    case StencilOp::zero:
+      return 0;
+    case StencilOp::replace:
+      return ref;
+    case StencilOp::incr:
+      return v == 255 ? v : std::uint8_t(v + 1);
+    case StencilOp::decr:
+      return v == 0 ? v : std::uint8_t(v - 1);
+    case StencilOp::invert:
+      return std::uint8_t(~v);
+    case StencilOp::incr_wrap:
+      return std::uint8_t(v + 1);
+    case StencilOp::decr_wrap:
+      return std::uint8_t(v - 1);
+  }
+  return v;
+}
+
+// The stencil operation `op` on the stored value, through the write mask.
+inline void stencil_update(const StencilState& st, StencilOp op, std::uint8_t* stored) {
+  const std::uint8_t next = stencil_result(op, *stored, std::uint8_t(st.ref));
+  *stored = std::uint8_t((*stored & ~st.write_mask) | (next & st.write_mask));
+}
+
+// The stencil and depth tests for one fragment in GL's order; true when it survives.
+inline bool stencil_depth_stage(const FragmentState& s, std::size_t at, float z) {
+  const StencilState& st = s.stencil;
+  std::uint8_t* stored = s.target->stencil().data() + at;
+  const std::uint32_t m = st.value_mask;
+  if (!compare(st.func, std::uint32_t(st.ref) & m, std::uint32_t(*stored) & m)) {
+    stencil_update(st, st.fail, stored);
+    return false;
+  }
+  if (s.depth_test) {
+    std::uint32_t* depth = s.target->depth().data() + at;
+    const std::uint32_t incoming = depth_value(z);
+    if (!compare(s.depth_func, incoming, *depth)) {
+      stencil_update(st, st.depth_fail, stored);
+      return false;
+    }
+    if (s.depth_write) *depth = incoming;
+  }
+  stencil_update(st, st.depth_pass, stored);
+  return true;
+}
+
 // One fragment of the general path at buffer index `at`; true when it was written.
 inline bool general_fragment(const FragmentState& s, std::size_t at, float z, float (&c)[4],
                              float fog, float coverage) {
@@ -511,7 +561,11 @@ inline bool general_fragment(const FragmentState& s, std::size_t at, float z, fl
   }
   c[3] = std::clamp(c[3], 0.0f, 1.0f) * coverage;
   if (s.ops.alpha_test && !compare(s.ops.alpha_func, c[3], s.ops.alpha_ref)) return false;
-  if (!depth_stage(s, s.target->depth().data() + at, z)) return false;
+  if (s.stencil.enabled) {
+    if (!stencil_depth_stage(s, at, z)) return false;
+  } else if (!depth_stage(s, s.target->depth().data() + at, z)) {
+    return false;
+  }
   const std::uint32_t src = std::uint32_t(unorm8(c[0])) | std::uint32_t(unorm8(c[1])) << 8 |
                             std::uint32_t(unorm8(c[2])) << 16 | std::uint32_t(unorm8(c[3])) << 24;
   auto* words = reinterpret_cast<std::uint32_t*>(s.target->color().pixels().data());

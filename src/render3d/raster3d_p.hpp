@@ -70,6 +70,7 @@ struct FragmentState {
   RgbaF env_color{0, 0, 0, 0};
   int tex_varying = 0;
   bool tex_lod = false;                 // the filters depend on the level of detail
+  StencilState stencil;                 // general path
   float tex_width = 1, tex_height = 1;  // the base level's size, for the level of detail
 };
 

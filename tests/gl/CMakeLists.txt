@@ -73,6 +73,9 @@ set(GL_CORPUS_PROGRAMS
   scene_graph
   scissor
   shading_flat_smooth
+  stencil_mask
+  stencil_ops
+  stencil_reflection
   tess_boundary
   tess_star_holes
   texgen_sphere_map

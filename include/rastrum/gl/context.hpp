@@ -142,6 +142,10 @@ class Context {
   // the enum's value).
   void Fog(GLenum pname, const GLfloat* params);
   void Fog(GLenum pname, GLfloat param);
+  void StencilFunc(GLenum func, GLint ref, GLuint mask);
+  void StencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+  void StencilMask(GLuint mask);
+  void ClearStencil(GLint s);
   void ClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
   void ClearDepth(GLdouble depth);
   void Clear(GLbitfield mask);

@@ -93,6 +93,8 @@ enum class LogicOp {
   set             // all ones
 };
 enum class FogMode { linear, exp, exp2 };
+// glStencilOp's operations (GL 1.4's wrapping ones included) on the 8-bit stencil value.
+enum class StencilOp { keep, zero, replace, incr, decr, invert, incr_wrap, decr_wrap };
 enum class PolygonMode { point, line, fill };
 
 constexpr std::array<std::uint32_t, 32> make_full_stipple() {
@@ -118,6 +120,18 @@ struct FogState {
   // The fog factor from the eye distance |z_eye| per vertex, interpolated (GL_FOG_HINT
   // GL_FASTEST or GL_DONT_CARE), or per fragment (GL_NICEST).
   bool per_fragment = false;
+};
+
+// The stencil test (GL 1.3 section 4.1.5): a fragment passes when (ref & value_mask)
+// func (stored & value_mask); then one of the three operations updates the stored value
+// through write_mask: `fail` when the stencil test fails, `depth_fail` when the depth test
+// does, `depth_pass` when both pass (or the depth test is off).
+struct StencilState {
+  bool enabled = false;  // GL_STENCIL_TEST
+  CompareFunc func = CompareFunc::always;
+  int ref = 0;  // clamped to 0..255
+  std::uint8_t value_mask = 0xFF, write_mask = 0xFF;
+  StencilOp fail = StencilOp::keep, depth_fail = StencilOp::keep, depth_pass = StencilOp::keep;
 };
 
 struct ScissorState {
@@ -229,6 +243,7 @@ struct RenderState {
   bool alpha_test = false;  // GL_ALPHA_TEST
   CompareFunc alpha_func = CompareFunc::always;
   double alpha_ref = 0;  // clamped to [0, 1]
+  StencilState stencil;
   BlendState blend;
   bool logic_op_enabled = false;  // GL_COLOR_LOGIC_OP
   LogicOp logic_op = LogicOp::copy;
@@ -289,12 +304,15 @@ class Framebuffer {
   std::vector<std::uint8_t, CacheAlignedAllocator<std::uint8_t>> stencil_;
 };
 
-// glClear: the colour and depth buffers, inside the scissor box when the scissor test is
-// on, through the colour mask and the depth mask of `state`.
+// glClear: the colour, depth and stencil buffers, inside the scissor box when the scissor
+// test is on, through the colour mask, the depth mask and the stencil write mask of
+// `state`.
 struct ClearRequest {
   bool color = false, depth = false;
   RgbaF color_value{0, 0, 0, 0};  // glClearColor, clamped to [0, 1]
   double depth_value = 1;         // glClearDepth, clamped to [0, 1]
+  bool stencil = false;
+  std::uint8_t stencil_value = 0;  // glClearStencil, its low 8 bits
 };
 void clear_buffers(Framebuffer& target, const RenderState& state, const ClearRequest& request);
 
