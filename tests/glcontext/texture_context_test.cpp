@@ -140,10 +140,11 @@ TEST(GlTextures, ImagesRoundTripThroughEveryFormatAndType) {
       ASSERT_EQ(c->GetError(), GLenum(GL_NO_ERROR));
       for (std::size_t k = 0; k < values.size(); ++k) {
         // Fields of fewer than 8 bits are kept to 8: the value comes back within half of
-        // 1/255, plus, for 5-6-5, half a step of the 6-bit green field the 5-bit values
-        // do not fall on.
-        const float tolerance = 0.5f / 255.0f + 1e-6f +
-                                (type == GL_UNSIGNED_SHORT_5_6_5 ? 0.5f / 63.0f : 0.0f);
+        // 1/255, plus, for 5-6-5 and 3-3-2, half a step of the wider fields the values
+        // (steps of the narrowest field) do not fall on.
+        float tolerance = 0.5f / 255.0f + 1e-6f;
+        if (type == GL_UNSIGNED_SHORT_5_6_5) tolerance += 0.5f / 63.0f;
+        if (type == GL_UNSIGNED_BYTE_3_3_2) tolerance += 0.5f / 7.0f;
         ASSERT_NEAR(back[k], values[k], tolerance)
             << std::hex << format << " " << type << " " << std::dec << k;
       }
