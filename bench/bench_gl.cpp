@@ -1,4 +1,4 @@
-// Gears, W1 and W3 through the OpenGL 1.x C API: rastrum's librastrum-gl beside Mesa
+// Gears, W1, W3 and two texturing workloads through the OpenGL 1.x C API: rastrum's librastrum-gl beside Mesa
 // llvmpipe (OSMesa) at the same thread count. Both run the same program
 // (gl_frames/gl_frames.cpp, built twice) in child processes, so the two GL libraries never
 // share a process and both pay the same round trip per frame.
@@ -99,6 +99,20 @@ std::vector<GlWorkload>& gl_workloads() {
       w3.workload.metrics = {{"frames/s", 1, true}};
       if (threads == 2) w3.workload.goals = {{llvmpipe, 2.0}};
       out.push_back(w3);
+      // Texturing: full-window bilinear quads (pixels per second) and W3 textured.
+      GlWorkload quads{"texquads", {}, threads};
+      quads.workload.id = join("GL_texquads_", t);
+      quads.workload.title = join("GL bilinear textured quads ", t);
+      quads.workload.metrics = {
+          {"Mpixel/s", 8.0 * double(kTargetSize) * double(kTargetSize) * 1e-6, true}};
+      quads.workload.goals = {{llvmpipe, 1.0}};
+      out.push_back(quads);
+      GlWorkload lit{"texlit", {}, threads};
+      lit.workload.id = join("GL_texlit_", t);
+      lit.workload.title = join("GL textured lit W3 ", t);
+      lit.workload.metrics = {{"frames/s", 1, true}};
+      lit.workload.goals = {{llvmpipe, 1.0}};
+      out.push_back(lit);
     }
     for (GlWorkload& w : out) {
       const bool gears_like = w.name == "gears";
@@ -135,7 +149,8 @@ void register_gl_cases() {
   }
 #ifdef MESA_GL_FRAMES
   note_anchor(
-      "GL API: gears, W1, W3 through librastrum-gl and Mesa llvmpipe (OSMesa), each "
+      "GL API: gears, W1, W3, textured quads and textured W3 through librastrum-gl and Mesa "
+      "llvmpipe (OSMesa), each "
       "in a child process, at 1 and 2 threads");
 #else
   note_anchor("GL API: gears, W1, W3 through librastrum-gl only (OSMesa not found)");

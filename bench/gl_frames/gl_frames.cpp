@@ -3,12 +3,14 @@
 // (mesa_gl_frames, with RASTRUM_FRAMES_OSMESA). The benchmark (bench_gl.cpp) starts each as
 // a child process and times its frames; see child_process.hpp for the protocol.
 //
-// Usage: PROGRAM gears|w1|w3 THREADS [small]
+// Usage: PROGRAM gears|w1|w3|texquads|texlit THREADS [small]
 //   gears: the classic three lit gears, each a display list, rotating 2 degrees a frame,
 //          1024 x 1024 (256 x 256 with `small`).
 //   w1, w3: workloads.md's W1 (glDrawArrays of 100,000 flat triangles from client arrays)
 //          and W3 (glDrawElements of the lit 1,000,000-triangle sphere), 1024 x 1024 (W1
 //          with a tenth of its triangles and W3 with a coarse sphere with `small`).
+//   texquads: eight full-window quads of a bilinearly filtered 256 x 256 texture a frame,
+//          1024 x 1024; texlit: W3's lit sphere with a trilinear-filtered texture.
 // THREADS: rastrum's rasterizer threads; Mesa takes LP_NUM_THREADS from the environment.
 #include <GL/gl.h>
 
@@ -18,6 +20,7 @@
 #include <GL/rastrum.h>
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -265,6 +268,115 @@ struct W3 {
   }
 };
 
+// ---- Textures ------------------------------------------------------------------------------
+
+// A 256 x 256 RGBA texture of smooth gradients and a checker, with its mipmap chain (box
+// filtered by hand: the frames program uses GL alone).
+std::vector<std::vector<GLubyte>> texture_levels() {
+  std::vector<std::vector<GLubyte>> levels;
+  int size = 256;
+  std::vector<GLubyte> base(std::size_t(size) * size * 4);
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i) {
+      GLubyte* p = &base[(std::size_t(j) * size + i) * 4];
+      const bool on = ((i / 32) + (j / 32)) % 2 == 0;
+      p[0] = GLubyte(on ? i : 255 - i);
+      p[1] = GLubyte(j);
+      p[2] = GLubyte(on ? 200 : 60);
+      p[3] = 255;
+    }
+  levels.push_back(base);
+  while (size > 1) {
+    const int half = size / 2;
+    const std::vector<GLubyte>& from = levels.back();
+    std::vector<GLubyte> next(std::size_t(half) * half * 4);
+    for (int j = 0; j < half; ++j)
+      for (int i = 0; i < half; ++i)
+        for (int c = 0; c < 4; ++c) {
+          const auto at = [&](int x, int y) {
+            return int(from[(std::size_t(y) * size + x) * 4 + c]);
+          };
+          next[(std::size_t(j) * half + i) * 4 + c] = GLubyte(
+              (at(2 * i, 2 * j) + at(2 * i + 1, 2 * j) + at(2 * i, 2 * j + 1) +
+               at(2 * i + 1, 2 * j + 1) + 2) /
+              4);
+        }
+    levels.push_back(std::move(next));
+    size = half;
+  }
+  return levels;
+}
+
+void upload_texture(bool mipmapped) {
+  const auto levels = texture_levels();
+  GLuint name = 0;
+  glGenTextures(1, &name);
+  glBindTexture(GL_TEXTURE_2D, name);
+  int size = 256;
+  for (std::size_t k = 0; k < (mipmapped ? levels.size() : 1); ++k, size /= 2) {
+    glTexImage2D(GL_TEXTURE_2D, GLint(k), GL_RGBA, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 levels[k].data());
+  }
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                  mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glEnable(GL_TEXTURE_2D);
+}
+
+// Full-window quads of a bilinearly filtered texture, magnified about 3 times and rotated
+// a little (so that every pixel blends four texels), kTexQuads a frame.
+inline constexpr int kTexQuads = 8;
+struct TexQuads {
+  void setup(int width, int height) {
+    glViewport(0, 0, width, height);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, 1, 0, 1, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    upload_texture(false);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  }
+  void frame() {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    for (int k = 0; k < kTexQuads; ++k) {
+      const float o = 0.01f * float(k);
+      glColor3f(1, 1, 1);
+      glTexCoord2f(o, 0.05f);
+      glVertex2f(0, 0);
+      glTexCoord2f(1.3f + o, 0.1f);
+      glVertex2f(1, 0);
+      glTexCoord2f(1.25f + o, 1.4f);
+      glVertex2f(1, 1);
+      glTexCoord2f(o - 0.05f, 1.35f);
+      glVertex2f(0, 1);
+    }
+    glEnd();
+    glFinish();
+  }
+};
+
+// W3's lit sphere with a trilinear-filtered texture modulating its lit colour.
+struct TexLit {
+  W3 w3;
+  std::vector<float> texcoords;
+  void setup(int width, int height, bool small) {
+    w3.setup(width, height, small);
+    const auto& p = w3.mesh.positions;
+    for (std::size_t k = 0; k + 2 < p.size(); k += 3) {
+      const double u = std::atan2(double(p[k + 2]), double(p[k])) / (2 * kPi) + 0.5;
+      const double v = std::acos(std::clamp(double(p[k + 1]), -1.0, 1.0)) / kPi;
+      texcoords.insert(texcoords.end(), {float(4 * u), float(2 * v)});
+    }
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, texcoords.data());
+    upload_texture(true);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  }
+  void frame() { w3.frame(); }
+};
+
 // ---- Contexts -----------------------------------------------------------------------------
 
 struct Target {
@@ -314,7 +426,7 @@ struct Target {
 
 int main(int argc, char** argv) {
   if (argc < 3 || argc > 4) {
-    std::fprintf(stderr, "usage: %s gears|w1|w3 THREADS [small]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s gears|w1|w3|texquads|texlit THREADS [small]\n", argv[0]);
     return 2;
   }
   const std::string workload = argv[1];
@@ -325,12 +437,18 @@ int main(int argc, char** argv) {
   Gears gears;
   W1 w1;
   W3 w3;
+  TexQuads texquads;
+  TexLit texlit;
   std::string renderer;
   const auto frame = [&]() -> std::string {
     if (workload == "gears") {
       gears.frame();
     } else if (workload == "w1") {
       w1.frame();
+    } else if (workload == "texquads") {
+      texquads.frame();
+    } else if (workload == "texlit") {
+      texlit.frame();
     } else {
       w3.frame();
     }
@@ -338,7 +456,8 @@ int main(int argc, char** argv) {
     return e == GL_NO_ERROR ? std::string() : "GL error " + std::to_string(e);
   };
   const auto setup = [&]() -> std::string {
-    if (workload != "gears" && workload != "w1" && workload != "w3") {
+    if (workload != "gears" && workload != "w1" && workload != "w3" && workload != "texquads" &&
+        workload != "texlit") {
       return "unknown workload " + workload;
     }
     if (std::string e = target.create(side, side, threads); !e.empty()) return e;
@@ -348,6 +467,10 @@ int main(int argc, char** argv) {
       gears.setup(side, side);
     } else if (workload == "w1") {
       w1.setup(side, side, small);
+    } else if (workload == "texquads") {
+      texquads.setup(side, side);
+    } else if (workload == "texlit") {
+      texlit.setup(side, side, small);
     } else {
       w3.setup(side, side, small);
     }

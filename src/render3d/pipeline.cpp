@@ -598,6 +598,7 @@ void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
   if (textured) {
     const Texture& t = *s.texture.texture;
     fragment.texture = &t;
+    fragment.sampler = detail::TextureSampler(t);
     fragment.texture_base = texture_base(t);
     fragment.env_mode = s.texture.env_mode;
     const RgbaF& e = s.texture.env_color;

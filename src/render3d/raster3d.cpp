@@ -452,10 +452,10 @@ inline float level_of_detail(const FragmentState& s, float dsdx, float dtdx, flo
 // secondary colour (`secondary`, or null) is added.
 inline void texture_stage(const FragmentState& s, float u, float v, float lambda, float (&c)[4],
                           const float* secondary) {
-  const RgbaF f{std::clamp(c[0], 0.0f, 1.0f), std::clamp(c[1], 0.0f, 1.0f),
-                std::clamp(c[2], 0.0f, 1.0f), std::clamp(c[3], 0.0f, 1.0f)};
-  const RgbaF texel = sample_texture(*s.texture, u, v, lambda);
-  const RgbaF out = apply_texture_env(s.env_mode, s.texture_base, f, texel, s.env_color);
+  const Texel4 f{std::clamp(c[0], 0.0f, 1.0f), std::clamp(c[1], 0.0f, 1.0f),
+                 std::clamp(c[2], 0.0f, 1.0f), std::clamp(c[3], 0.0f, 1.0f)};
+  const Texel4 texel = s.sampler.sample(u, v, lambda);
+  const Texel4 out = combine_env(s.env_mode, s.texture_base, f, texel, s.env_color);
   c[0] = out.r;
   c[1] = out.g;
   c[2] = out.b;

@@ -20,6 +20,7 @@
 #include "rastrum/core/image.hpp"
 #include "rastrum/render3d/pipeline.hpp"
 #include "render3d/fragment_ops_p.hpp"
+#include "render3d/texture_sampler_p.hpp"
 
 namespace rastrum::render3d::detail {
 
@@ -65,9 +66,10 @@ struct FragmentState {
   // Texturing (general path): the texture coordinates are varyings tex_varying to
   // tex_varying + 3 (s, t, r, q).
   const Texture* texture = nullptr;
+  TextureSampler sampler;  // over *texture
   TextureBase texture_base = TextureBase::rgba;
   TextureEnvMode env_mode = TextureEnvMode::modulate;
-  RgbaF env_color{0, 0, 0, 0};
+  Texel4 env_color{0, 0, 0, 0};
   int tex_varying = 0;
   bool tex_lod = false;                 // the filters depend on the level of detail
   StencilState stencil;                 // general path
