@@ -5,6 +5,7 @@ rastrum_module(render3d
     matrix_stack.cpp
     pipeline.cpp
     clip.cpp
+    feedback.cpp
     raster3d.cpp
     raster3d_spans.cpp
     fill_words.cpp
