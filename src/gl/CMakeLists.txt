@@ -8,6 +8,7 @@ rastrum_module(gl
     context_query.cpp
     context_eval.cpp
     context_texture.cpp
+    context_select.cpp
     pixels.cpp
   DEPS rastrum_render3d)
 target_include_directories(rastrum_gl PRIVATE ${PROJECT_SOURCE_DIR}/include/rastrum-gl)

@@ -77,6 +77,10 @@ void draw_arrays(Context::State& s, const render3d::VertexArrays& arrays,
       rs.clip_planes[std::size_t(i)].reset();
     }
   }
+  if (!rendering(s)) {
+    select_or_feed_back(s, arrays, call);
+    return;
+  }
   if (rs.viewport.width <= 0 || rs.viewport.height <= 0) return;
   prepare_texturing(s);
   // The pipeline refuses only what GL leaves undefined (non-finite matrices and the like);
@@ -707,7 +711,8 @@ void Context::Clear(GLbitfield mask) {
   request.depth = (mask & GL_DEPTH_BUFFER_BIT) != 0;
   request.color_value = s.server.clear_color;
   request.depth_value = s.server.clear_depth;
-  if (request.color || request.depth) {
+  // Selection and feedback modes write nothing to the framebuffer, clears included.
+  if ((request.color || request.depth) && rendering(s)) {
     s.renderer.clear(s.framebuffer, s.server.rs, request);
   }
 }

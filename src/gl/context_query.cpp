@@ -232,6 +232,18 @@ std::optional<Value> query(Context::State& s, GLenum pname) {
       return ints({double(s.compiling_list)});
     case GL_LIST_MODE:
       return ints({double(s.compiling_list != 0 ? s.list_mode : 0)});
+    case GL_RENDER_MODE:
+      return ints({double(s.select.render_mode)});
+    case GL_NAME_STACK_DEPTH:
+      return ints({double(s.select.names.size())});
+    case GL_MAX_NAME_STACK_DEPTH:
+      return ints({double(kMaxNameStackDepth)});
+    case GL_SELECTION_BUFFER_SIZE:
+      return ints({double(s.select.select_size)});
+    case GL_FEEDBACK_BUFFER_SIZE:
+      return ints({double(s.select.feedback_size)});
+    case GL_FEEDBACK_BUFFER_TYPE:
+      return ints({double(s.select.feedback_type)});
     case GL_MAX_LIST_NESTING:
       return ints({double(kMaxListNesting)});
     case GL_MAX_ATTRIB_STACK_DEPTH:
@@ -413,6 +425,12 @@ void Context::GetPointerv(GLenum pname, void** params) {
       break;
     case GL_INDEX_ARRAY_POINTER:
       *params = const_cast<void*>(c.index.pointer);
+      break;
+    case GL_SELECTION_BUFFER_POINTER:
+      *params = s.select.select_buffer;
+      break;
+    case GL_FEEDBACK_BUFFER_POINTER:
+      *params = s.select.feedback_buffer;
       break;
     default:
       s.set_error(GL_INVALID_ENUM);

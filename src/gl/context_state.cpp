@@ -846,7 +846,8 @@ void Context::RasterPos(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
                    (dr.far_value - dr.near_value) / 2 * nz + (dr.near_value + dr.far_value) / 2,
                    clip.w};
   raster.distance = std::sqrt(eye.x * eye.x + eye.y * eye.y + eye.z * eye.z);
-  raster.texcoord = v.rs.current_texcoord;
+  // The raster position's texture coordinates are the transformed ones (GL 1.3 2.12).
+  raster.texcoord = render3d::apply(s.texture.top(), v.rs.current_texcoord);
   if (v.rs.lighting) {
     Vec3d n = v.rs.current_normal;
     const Mat4& mv = s.modelview.top();
@@ -869,6 +870,7 @@ void Context::RasterPos(GLfloat x, GLfloat y, GLfloat z, GLfloat w) {
     const RgbaF c = v.rs.current_color;
     raster.color = {c01(c.r), c01(c.g), c01(c.b), c01(c.a)};
   }
+  select_raster_position(s);
 }
 
 void Context::PixelStore(GLenum pname, GLint param) {
@@ -970,9 +972,10 @@ void Context::Bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig
                        {float(x0 + i) + 0.5f, float(y0 + j) + 0.5f, float(raster.window.z), 1.0f});
     }
   }
+  feed_back_raster_token(s, GL_BITMAP_TOKEN);
   raster.window.x += xmove;
   raster.window.y += ymove;
-  if (positions.empty()) return;
+  if (positions.empty() || !rendering(s)) return;
   render3d::RenderState rs = s.server.rs;
   const double w = s.framebuffer.width(), h = s.framebuffer.height();
   // Window coordinates to clip coordinates: the viewport is the whole framebuffer.

@@ -118,6 +118,28 @@ struct ClientAttribEntry {
   ClientState saved;
 };
 
+// ---- Selection and feedback (GL 1.3 sections 5.2 and 5.3) --------------------------------
+// Not attribute state: glPushAttrib saves none of it, and glRenderMode is never compiled.
+inline constexpr int kMaxNameStackDepth = 64;
+struct SelectFeedback {
+  GLenum render_mode = GL_RENDER;
+  // Selection: the caller's buffer, the values counted so far (written while they fit),
+  // the hit records and the name stack; a hit is pending from the first primitive or
+  // raster position that reaches the pick volume to the next name-stack change.
+  GLuint* select_buffer = nullptr;
+  GLsizei select_size = 0;
+  std::size_t select_count = 0;
+  GLint hits = 0;
+  std::vector<GLuint> names;
+  bool hit = false;
+  double hit_min_z = 1, hit_max_z = 0;
+  // Feedback: the caller's buffer, its type and the values counted so far.
+  GLfloat* feedback_buffer = nullptr;
+  GLsizei feedback_size = 0;
+  GLenum feedback_type = GL_2D;
+  std::size_t feedback_count = 0;
+};
+
 // A compiled display-list command: it replays one GL call on the context.
 using ListOp = std::function<void(Context&)>;
 
@@ -161,6 +183,9 @@ struct Context::State {
 
   // Evaluators: the maps of glMap1 and glMap2 (context_eval.cpp).
   EvalMaps eval_maps;
+
+  // Selection and feedback (context_select.cpp).
+  SelectFeedback select;
 
   explicit State(render3d::Framebuffer fb) : framebuffer(std::move(fb)) {}
 
@@ -226,5 +251,18 @@ void release_texturing(Context::State& s);
 // stacks, clip planes from the enabled equations).
 void draw_arrays(Context::State& s, const render3d::VertexArrays& arrays,
                  const render3d::DrawCall& call);
+
+// Selection and feedback (context_select.cpp). In GL_SELECT and GL_FEEDBACK modes a draw
+// goes through the pipeline's front half and is recorded instead of rasterized.
+inline bool rendering(const Context::State& s) {
+  return s.select.render_mode == GL_RENDER;
+}
+void select_or_feed_back(Context::State& s, const render3d::VertexArrays& arrays,
+                         const render3d::DrawCall& call);
+// A valid raster position: a hit in selection mode (glRasterPos).
+void select_raster_position(Context::State& s);
+// GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN or GL_COPY_PIXEL_TOKEN with the raster position, in
+// feedback mode and when the raster position is valid.
+void feed_back_raster_token(Context::State& s, GLenum token);
 
 }  // namespace rastrum::gl

@@ -232,6 +232,18 @@ class Context {
   void EvalPoint1(GLint i);
   void EvalPoint2(GLint i, GLint j);
 
+  // -- Selection and feedback (GL 1.3 sections 5.2 and 5.3) --------------------------------
+  // RenderMode returns, on leaving GL_SELECT, the hit records written and on leaving
+  // GL_FEEDBACK the values written; -1 when the buffer overflowed, 0 on leaving GL_RENDER.
+  GLint RenderMode(GLenum mode);
+  void SelectBuffer(GLsizei size, GLuint* buffer);
+  void FeedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer);
+  void InitNames();
+  void PushName(GLuint name);
+  void PopName();
+  void LoadName(GLuint name);
+  void PassThrough(GLfloat token);
+
   // -- Attribute stacks -------------------------------------------------------------------
   void PushAttrib(GLbitfield mask);
   void PopAttrib();
