@@ -32,6 +32,8 @@ set(GL_CORPUS_PROGRAMS
   depth_mask
   display_lists_nested
   face_culling
+  feedback_buffer
+  feedback_types
   fog_modes
   gears
   glu_quadrics
@@ -72,6 +74,8 @@ set(GL_CORPUS_PROGRAMS
   robot_arm
   scene_graph
   scissor
+  select_name_stack
+  select_picking
   shading_flat_smooth
   tess_boundary
   tess_star_holes
