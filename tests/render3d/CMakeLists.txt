@@ -14,3 +14,4 @@ rastrum_test(render3d_smooth_coverage_tests SOURCES smooth_coverage_test.cpp LIB
 rastrum_test(render3d_deferred_tests SOURCES deferred_test.cpp LIBS rastrum::render3d)
 rastrum_test(render3d_worker_pool_tests SOURCES worker_pool_test.cpp LIBS rastrum::render3d)
 rastrum_test(render3d_texture_tests SOURCES texture_test.cpp LIBS rastrum::render3d)
+rastrum_test(render3d_feedback_tests SOURCES feedback_test.cpp LIBS rastrum::render3d)
