@@ -316,6 +316,87 @@ TEST(GlSelect, RandomScenesMatchABruteForcePick) {
   EXPECT_GT(compared, 3000);
 }
 
+// The same under a perspective projection: triangles in front of the eye, picked through
+// the pick matrix times glFrustum; the oracle clips their normalized device coordinates
+// (a projective map keeps lines and convex sets where w > 0).
+TEST(GlSelect, RandomPerspectiveScenesMatchABruteForcePick) {
+  Rng rng{99};
+  auto c = make(128, 128);
+  std::vector<GLuint> buf(1 << 14);
+  int compared = 0;
+  for (int scene = 0; scene < 200; ++scene) {
+    const double px = rng.uniform(0, 128), py = rng.uniform(0, 128);
+    const double pw = rng.uniform(1, 30), ph = rng.uniform(1, 30);
+    const double sx = 128 / pw, sy = 128 / ph, tx = (128 - 2 * px) / pw, ty = (128 - 2 * py) / ph;
+    const double n = 1, f = 30;
+    c->MatrixMode(GL_PROJECTION);
+    c->LoadIdentity();
+    c->Translate(tx, ty, 0);
+    c->Scale(sx, sy, 1);
+    c->Frustum(-1, 1, -1, 1, n, f);
+    c->MatrixMode(GL_MODELVIEW);
+    c->LoadIdentity();
+    auto ndc = [&](const P3& e) {
+      // glFrustum(-1, 1, -1, 1, n, f): x_c = n x, y_c = n y, z_c = (-(f + n) z - 2 f n) / (f - n),
+      // w_c = -z; then the pick matrix scales and shifts x and y.
+      const double w = -e[2];
+      const double xc = sx * n * e[0] + tx * w, yc = sy * n * e[1] + ty * w;
+      const double zc = (-(f + n) * e[2] - 2 * f * n) / (f - n);
+      return P3{xc / w, yc / w, zc / w};
+    };
+    const int count = 20;
+    std::vector<std::array<P3, 3>> tris(static_cast<std::size_t>(count));
+    for (auto& t : tris)
+      for (auto& v : t) {
+        const double z = rng.uniform(-32, -2);
+        v = {double(float(rng.uniform(-1.2, 1.2) * -z)), double(float(rng.uniform(-1.2, 1.2) * -z)),
+             double(float(z))};
+      }
+    c->SelectBuffer(GLsizei(buf.size()), buf.data());
+    c->RenderMode(GL_SELECT);
+    c->InitNames();
+    c->PushName(0);
+    for (int i = 0; i < count; ++i) {
+      c->LoadName(GLuint(i));
+      c->Begin(GL_TRIANGLES);
+      for (const P3& v : tris[std::size_t(i)])
+        c->Vertex(float(v[0]), float(v[1]), float(v[2]), 1);
+      c->End();
+    }
+    const GLint hits = c->RenderMode(GL_RENDER);
+    ASSERT_GE(hits, 0);
+    std::map<GLuint, Hit> got;
+    for (const Hit& h : parse_hits(buf, hits))
+      got[h.names.at(0)] = h;
+    const double eps = 1e-3;
+    for (int i = 0; i < count; ++i) {
+      std::vector<P3> poly;
+      for (const P3& v : tris[std::size_t(i)])
+        poly.push_back(ndc(v));
+      const auto inner =
+          clip_box(poly, {-1 + eps, -1 + eps, -1 + eps}, {1 - eps, 1 - eps, 1 - eps});
+      const auto outer =
+          clip_box(poly, {-1 - eps, -1 - eps, -1 - eps}, {1 + eps, 1 + eps, 1 + eps});
+      const bool found = got.count(GLuint(i)) != 0;
+      if (inner.size() >= 3) {
+        ASSERT_TRUE(found) << scene << " " << i;
+        double zmin = 1, zmax = 0;
+        for (const P3& v : clip_box(poly, {-1, -1, -1}, {1, 1, 1})) {
+          zmin = std::min(zmin, (v[2] + 1) / 2);
+          zmax = std::max(zmax, (v[2] + 1) / 2);
+        }
+        EXPECT_NEAR(got[GLuint(i)].zmin, zmin, 1e-3) << scene << " " << i;
+        EXPECT_NEAR(got[GLuint(i)].zmax, zmax, 1e-3) << scene << " " << i;
+        ++compared;
+      } else if (outer.size() < 3) {
+        EXPECT_FALSE(found) << scene << " " << i;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 3000);
+}
+
 // ---- Feedback -----------------------------------------------------------------------
 
 TEST(GlFeedback, EveryTypeLaysOutItsVertices) {
