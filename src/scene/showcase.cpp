@@ -952,7 +952,8 @@ const ShowcasePanel kPanels[] = {
      {kCol2, kRow5Bottom, kShowcaseWidth - kMargin - 1, kRow5Top},
      panel_color_models},
     {"OpenGL 1.x: a robot arm on the matrix stack in linear fog; antialiased lines and smooth "
-     "points blended over a stippled polygon; a lit torus with polygon-offset outlines",
+     "points blended over a stippled polygon; a lit torus with polygon-offset outlines; a "
+     "sphere-mapped torus over a mipmapped floor that mirrors it through the stencil",
      {kMargin, kRow8Bottom, kShowcaseWidth - kMargin - 1, kRow8Top},
      add_card},
 };

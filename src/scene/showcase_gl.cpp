@@ -1,4 +1,4 @@
-// The showcase's OpenGL 1.x panel: three small programs written against the GL front end
+// The showcase's OpenGL 1.x panel: four small programs written against the GL front end
 // (rastrum::gl::Context, the same state machine the C API and GLUT drive), each drawn in a
 // context of its cell's size and laid over the poster.
 #include <GL/gl.h>
@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "rastrum/gl/context.hpp"
 #include "scene/showcase_gl_p.hpp"
@@ -190,7 +191,7 @@ void offset_outlines(Context& c, int width, int height) {
   c.Material(GL_FRONT, GL_SHININESS, 40);
   c.Enable(GL_DEPTH_TEST);
   c.Enable(GL_CULL_FACE);
-  c.Translate(0, 0, -6);
+  c.Translate(0, 0, -7.5);
   c.Rotate(60, 1, 0, 0);
   c.Rotate(20, 0, 1, 0);
   constexpr int kRings = 24, kSides = 12;
@@ -225,14 +226,152 @@ void offset_outlines(Context& c, int width, int height) {
   torus();
 }
 
+// A mipmapped checker floor seen in perspective (trilinear filtering), and above it a lit
+// torus wearing a sphere-mapped sky, mirrored in the floor where the stencil marks it.
+void textured_reflection(Context& c, int width, int height) {
+  set_background(c);
+  c.ClearStencil(0);
+  c.Clear(GL_STENCIL_BUFFER_BIT);
+  perspective(c, width, height, 40, 1, 40);
+  c.Translate(0, -0.6, -7);
+  c.Rotate(24, 1, 0, 0);
+  // The floor's checker, each level box-filtered from the one above.
+  GLuint names[2];
+  c.GenTextures(2, names);
+  c.BindTexture(GL_TEXTURE_2D, names[0]);
+  int size = 64;
+  std::vector<GLubyte> level(std::size_t(size) * std::size_t(size) * 3);
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i) {
+      const bool on = ((i / 8) + (j / 8)) % 2 == 0;
+      GLubyte* p = &level[(std::size_t(j) * std::size_t(size) + std::size_t(i)) * 3];
+      p[0] = on ? 225 : 70;
+      p[1] = on ? 215 : 80;
+      p[2] = on ? 190 : 110;
+    }
+  c.PixelStore(GL_UNPACK_ALIGNMENT, 1);
+  for (int k = 0; size >= 1; ++k, size /= 2) {
+    c.TexImage(GL_TEXTURE_2D, k, GL_RGB, size, size, 0, GL_RGB, GL_UNSIGNED_BYTE, level.data());
+    if (size == 1) break;
+    const int half = size / 2;
+    std::vector<GLubyte> next(std::size_t(half) * std::size_t(half) * 3);
+    for (int j = 0; j < half; ++j)
+      for (int i = 0; i < half; ++i)
+        for (int ch = 0; ch < 3; ++ch) {
+          const auto at = [&](int x, int y) {
+            return int(level[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 3 +
+                             std::size_t(ch)]);
+          };
+          next[(std::size_t(j) * std::size_t(half) + std::size_t(i)) * 3 + std::size_t(ch)] =
+              GLubyte((at(2 * i, 2 * j) + at(2 * i + 1, 2 * j) + at(2 * i, 2 * j + 1) +
+                       at(2 * i + 1, 2 * j + 1) + 2) /
+                      4);
+        }
+    level = std::move(next);
+  }
+  c.TexParameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLfloat(GL_LINEAR_MIPMAP_LINEAR));
+  // The torus's sky: blue above the horizon, warm below, with rings.
+  c.BindTexture(GL_TEXTURE_2D, names[1]);
+  std::vector<GLubyte> sky(32 * 32 * 3);
+  for (int j = 0; j < 32; ++j)
+    for (int i = 0; i < 32; ++i) {
+      const double dx = (i - 15.5) / 16, dy = (j - 15.5) / 16;
+      const bool ring = int((dx * dx + dy * dy) * 5) % 2 == 0;
+      GLubyte* p = &sky[(std::size_t(j) * 32 + std::size_t(i)) * 3];
+      p[0] = GLubyte(j >= 16 ? (ring ? 120 : 90) : (ring ? 240 : 200));
+      p[1] = GLubyte(j >= 16 ? (ring ? 180 : 150) : (ring ? 170 : 120));
+      p[2] = GLubyte(j >= 16 ? 250 : (ring ? 90 : 60));
+    }
+  c.TexImage(GL_TEXTURE_2D, 0, GL_RGB, 32, 32, 0, GL_RGB, GL_UNSIGNED_BYTE, sky.data());
+  c.TexParameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLfloat(GL_LINEAR));
+  const auto floor = [&] {
+    c.BindTexture(GL_TEXTURE_2D, names[0]);
+    c.Begin(GL_QUADS);
+    c.Normal(0, 1, 0);
+    c.TexCoord(0, 0, 0, 1);
+    c.Vertex(-5, 0, 3, 1);
+    c.TexCoord(5, 0, 0, 1);
+    c.Vertex(5, 0, 3, 1);
+    c.TexCoord(5, 8, 0, 1);
+    c.Vertex(5, 0, -13, 1);
+    c.TexCoord(0, 8, 0, 1);
+    c.Vertex(-5, 0, -13, 1);
+    c.End();
+  };
+  const GLfloat light[4] = {0.4f, 1, 0.7f, 0};
+  const auto torus = [&] {
+    c.BindTexture(GL_TEXTURE_2D, names[1]);
+    c.TexGen(GL_S, GL_TEXTURE_GEN_MODE, GLdouble(GL_SPHERE_MAP));
+    c.TexGen(GL_T, GL_TEXTURE_GEN_MODE, GLdouble(GL_SPHERE_MAP));
+    c.Enable(GL_TEXTURE_GEN_S);
+    c.Enable(GL_TEXTURE_GEN_T);
+    c.Enable(GL_LIGHTING);
+    c.PushMatrix();
+    c.Translate(0, 0.75, -0.5);
+    c.Rotate(55, 1, 0, 0);
+    constexpr int kRings = 40, kSides = 20;
+    constexpr double kMajor = 0.9, kMinor = 0.35;
+    for (int ring = 0; ring < kRings; ++ring) {
+      c.Begin(GL_QUAD_STRIP);
+      for (int side = 0; side <= kSides; ++side) {
+        for (int r : {ring + 1, ring}) {
+          const double u = 2 * kPi * r / kRings, v = 2 * kPi * side / kSides;
+          const double nx = std::cos(u) * std::cos(v), ny = std::sin(u) * std::cos(v),
+                       nz = std::sin(v);
+          c.Normal(float(nx), float(ny), float(nz));
+          c.Vertex(float(kMajor * std::cos(u) + kMinor * nx),
+                   float(kMajor * std::sin(u) + kMinor * ny), float(kMinor * nz), 1);
+        }
+      }
+      c.End();
+    }
+    c.PopMatrix();
+    c.Disable(GL_LIGHTING);
+    c.Disable(GL_TEXTURE_GEN_S);
+    c.Disable(GL_TEXTURE_GEN_T);
+  };
+  c.Enable(GL_TEXTURE_2D);
+  c.Enable(GL_LIGHT0);
+  c.Enable(GL_NORMALIZE);
+  c.TexEnv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GLfloat(GL_MODULATE));
+  // The floor marks the stencil; the mirrored torus is drawn only there.
+  c.Enable(GL_STENCIL_TEST);
+  c.StencilFunc(GL_ALWAYS, 1, 0xFF);
+  c.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  c.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  floor();
+  c.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  c.StencilFunc(GL_EQUAL, 1, 0xFF);
+  c.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  c.Enable(GL_DEPTH_TEST);
+  c.PushMatrix();
+  c.Scale(1, -1, 1);
+  c.Light(GL_LIGHT0, GL_POSITION, light);
+  c.FrontFace(GL_CW);
+  torus();
+  c.FrontFace(GL_CCW);
+  c.PopMatrix();
+  c.Disable(GL_STENCIL_TEST);
+  // The floor over its reflection, then the torus itself.
+  c.Light(GL_LIGHT0, GL_POSITION, light);
+  c.Enable(GL_BLEND);
+  c.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  c.Color(1, 1, 1, 0.45f);
+  floor();
+  c.Disable(GL_BLEND);
+  c.Color(1, 1, 1, 1);
+  torus();
+}
+
 }  // namespace
 
 Status draw_gl_panel(Image& poster, const PixelRect& area) {
-  constexpr int kInset = 16, kGap = 12, kCells = 3;
+  constexpr int kInset = 16, kGap = 12, kCells = 4;
   const int w = int(area.xmax - area.xmin + 1), h = int(area.ymax - area.ymin + 1);
   const int cell_w = (w - 2 * kInset - (kCells - 1) * kGap) / kCells;
   const int cell_h = h - 2 * kInset;
-  void (*const programs[kCells])(Context&, int, int) = {robot_arm, smooth_lines, offset_outlines};
+  void (*const programs[kCells])(Context&, int, int) = {robot_arm, smooth_lines, offset_outlines,
+                                                        textured_reflection};
   for (int k = 0; k < kCells; ++k) {
     auto context = Context::create(cell_w, cell_h);
     if (!context) return context.error();

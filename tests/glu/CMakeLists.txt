@@ -49,4 +49,6 @@ if(TARGET rastrum_gl_shared)
   target_compile_definitions(glu_rastrum_gl_tests
     PRIVATE GLU_REFERENCE_RENDER="$<TARGET_FILE:glu_reference_render>")
   add_dependencies(glu_rastrum_gl_tests glu_reference_render)
+  # Image scaling and mipmaps, read back through rastrum's GL.
+  rastrum_test(glu_mipmap_tests SOURCES mipmap_test.cpp LIBS rastrum_glu_shared)
 endif()
