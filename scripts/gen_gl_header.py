@@ -10,7 +10,9 @@ import xml.etree.ElementTree as ET
 
 ENUM_VERSIONS = ["1.0", "1.1", "1.2", "1.3", "1.4", "1.5"]
 COMMAND_VERSIONS = ["1.0", "1.1"]
-EXTRA_COMMANDS = ["glBlendColor", "glBlendEquation", "glBlendFuncSeparate"]
+EXTRA_COMMANDS = ["glBlendColor", "glBlendEquation", "glBlendFuncSeparate"] + [
+    f"glWindowPos{n}{t}{v}" for n in "23" for t in "dfis" for v in ("", "v")
+]
 
 
 def text_of(element):

@@ -8,6 +8,8 @@ rastrum_module(gl
     context_query.cpp
     context_eval.cpp
     context_texture.cpp
+    context_pixels.cpp
+    context_accum.cpp
     pixels.cpp
   DEPS rastrum_render3d)
 target_include_directories(rastrum_gl PRIVATE ${PROJECT_SOURCE_DIR}/include/rastrum-gl)

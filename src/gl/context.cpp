@@ -111,6 +111,7 @@ Status Context::resize(int width, int height) {
   state_->framebuffer = std::move(*fb);
   state_->framebuffer.clear_color({0, 0, 0, 0});
   state_->framebuffer.clear_depth(1.0);
+  state_->accum.clear();  // reallocated at the new size when next used
   return {};
 }
 
@@ -701,7 +702,10 @@ void Context::Clear(GLbitfield mask) {
     s.set_error(GL_INVALID_VALUE);
     return;
   }
-  // There is no stencil or accumulation buffer: clearing one has no effect.
+  if (mask & GL_ACCUM_BUFFER_BIT) {
+    s.renderer.flush();  // in order with the queued draws and clears
+    clear_accum_buffer(s);
+  }
   render3d::ClearRequest request;
   request.color = (mask & GL_COLOR_BUFFER_BIT) != 0;
   request.depth = (mask & GL_DEPTH_BUFFER_BIT) != 0;

@@ -253,6 +253,52 @@ std::optional<Value> query(Context::State& s, GLenum pname) {
       return reals({v.eval.grid2_u1, v.eval.grid2_u2, v.eval.grid2_v1, v.eval.grid2_v2});
     case GL_MAP2_GRID_SEGMENTS:
       return ints({double(v.eval.grid2_nu), double(v.eval.grid2_nv)});
+    // Pixel rectangles.
+    case GL_ZOOM_X:
+      return reals({v.zoom_x});
+    case GL_ZOOM_Y:
+      return reals({v.zoom_y});
+    case GL_MAP_COLOR:
+      return boolean(v.pixel.map_color);
+    case GL_MAP_STENCIL:
+      return boolean(v.pixel.map_stencil);
+    case GL_INDEX_SHIFT:
+      return ints({double(v.pixel.index_shift)});
+    case GL_INDEX_OFFSET:
+      return ints({double(v.pixel.index_offset)});
+    case GL_RED_SCALE:
+    case GL_GREEN_SCALE:
+    case GL_BLUE_SCALE:
+    case GL_ALPHA_SCALE:
+      return reals({v.pixel.scale[pname == GL_RED_SCALE     ? 0
+                                  : pname == GL_GREEN_SCALE ? 1
+                                  : pname == GL_BLUE_SCALE  ? 2
+                                                            : 3]});
+    case GL_RED_BIAS:
+    case GL_GREEN_BIAS:
+    case GL_BLUE_BIAS:
+    case GL_ALPHA_BIAS:
+      return reals({v.pixel.bias[pname == GL_RED_BIAS     ? 0
+                                 : pname == GL_GREEN_BIAS ? 1
+                                 : pname == GL_BLUE_BIAS  ? 2
+                                                          : 3]});
+    case GL_DEPTH_SCALE:
+      return reals({v.pixel.depth_scale});
+    case GL_DEPTH_BIAS:
+      return reals({v.pixel.depth_bias});
+    case GL_MAX_PIXEL_MAP_TABLE:
+      return ints({double(kMaxPixelMapTable)});
+    case GL_PIXEL_MAP_I_TO_I_SIZE:
+    case GL_PIXEL_MAP_S_TO_S_SIZE:
+    case GL_PIXEL_MAP_I_TO_R_SIZE:
+    case GL_PIXEL_MAP_I_TO_G_SIZE:
+    case GL_PIXEL_MAP_I_TO_B_SIZE:
+    case GL_PIXEL_MAP_I_TO_A_SIZE:
+    case GL_PIXEL_MAP_R_TO_R_SIZE:
+    case GL_PIXEL_MAP_G_TO_G_SIZE:
+    case GL_PIXEL_MAP_B_TO_B_SIZE:
+    case GL_PIXEL_MAP_A_TO_A_SIZE:
+      return ints({double(v.pixel.maps[pname - GL_PIXEL_MAP_I_TO_I_SIZE].size())});
     case GL_RED_BITS:
     case GL_GREEN_BITS:
     case GL_BLUE_BITS:
@@ -260,12 +306,13 @@ std::optional<Value> query(Context::State& s, GLenum pname) {
       return ints({8});
     case GL_DEPTH_BITS:
       return ints({double(render3d::Framebuffer::kDepthBits)});
-    case GL_STENCIL_BITS:
-    case GL_INDEX_BITS:
     case GL_ACCUM_RED_BITS:
     case GL_ACCUM_GREEN_BITS:
     case GL_ACCUM_BLUE_BITS:
     case GL_ACCUM_ALPHA_BITS:
+      return ints({16});
+    case GL_STENCIL_BITS:
+    case GL_INDEX_BITS:
     case GL_AUX_BUFFERS:
       return ints({0});
     case GL_SUBPIXEL_BITS:
@@ -469,7 +516,15 @@ void restore_groups(GLbitfield mask, const Server& from, Server& to) {
     t.polygon_offset = f.polygon_offset;
   }
   if (mask & GL_POLYGON_STIPPLE_BIT) t.polygon_stipple = f.polygon_stipple;
-  if (mask & GL_PIXEL_MODE_BIT) to.read_buffer = from.read_buffer;
+  if (mask & GL_PIXEL_MODE_BIT) {
+    to.read_buffer = from.read_buffer;
+    // Everything of glPixelTransfer and glPixelZoom; the maps belong to no group.
+    auto maps = std::move(to.pixel.maps);
+    to.pixel = from.pixel;
+    to.pixel.maps = std::move(maps);
+    to.zoom_x = from.zoom_x;
+    to.zoom_y = from.zoom_y;
+  }
   if (mask & GL_LIGHTING_BIT) {
     t.lighting = f.lighting;
     t.light = f.light;

@@ -369,8 +369,11 @@ void Context::TexImage(GLenum target, GLint level, GLint internalformat, GLsizei
           unpack_color_image(s.client.unpack, width, dims == 1 ? 1 : height, format, type, pixels));
       if (record(s, [=](Context& c) {
             if (c.state_->refuse_inside_begin_end()) return;
+            // The pixel transfer applies when the list runs.
+            std::vector<float> rgba = *image;
+            transfer_rgba(c.state_->server.pixel, rgba.data(), rgba.size() / 4);
             store_level(*c.state_, target, level, internalformat, width, dims == 1 ? 1 : height,
-                        border, *image);
+                        border, rgba);
           }))
         return;
     }
@@ -393,8 +396,9 @@ void Context::TexImage(GLenum target, GLint level, GLint internalformat, GLsizei
     return;
   }
   if (size_error != GL_NO_ERROR) return s.set_error(size_error);
-  const std::vector<float> rgba =
+  std::vector<float> rgba =
       unpack_color_image(s.client.unpack, width, height, format, type, pixels);
+  transfer_rgba(s.server.pixel, rgba.data(), rgba.size() / 4);
   store_level(s, target, level, internalformat, width, height, border, rgba);
 }
 
@@ -439,8 +443,9 @@ void Context::TexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffs
     return s.set_error(GL_INVALID_VALUE);
   }
   if (width == 0 || height == 0) return;
-  const std::vector<float> rgba =
+  std::vector<float> rgba =
       unpack_color_image(s.client.unpack, width, height, format, type, pixels);
+  transfer_rgba(s.server.pixel, rgba.data(), rgba.size() / 4);
   const InternalFormat f = *internal_format(o.internal_format[std::size_t(level)]);
   TextureLevel& w = writable(o).levels[std::size_t(level)];
   const int stride = w.width + 2 * b;
@@ -470,8 +475,9 @@ void Context::CopyTexImage(GLenum target, GLint level, GLenum internalformat, GL
       e != GL_NO_ERROR) {
     return s.set_error(e);
   }
-  store_level(s, target, level, GLint(internalformat), width, height, border,
-              read_color_rect(s, x, y, width, height));
+  std::vector<float> rgba = read_color_rect(s, x, y, width, height);
+  transfer_rgba(s.server.pixel, rgba.data(), rgba.size() / 4);
+  store_level(s, target, level, GLint(internalformat), width, height, border, rgba);
 }
 
 void Context::CopyTexSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,

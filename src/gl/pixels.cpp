@@ -439,4 +439,205 @@ void write_raw_components(const PixelStoreModes& modes, int width, int height, G
   }
 }
 
+// ---- Index, stencil and depth groups ---------------------------------------------------
+
+namespace {
+
+bool is_single_format(GLenum format) {
+  return format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX || format == GL_DEPTH_COMPONENT;
+}
+
+// A GL_BITMAP rectangle: rows of whole bytes padded to the alignment, bits counted from
+// the skipped pixels, most significant first unless GL_*_LSB_FIRST.
+struct BitLayout {
+  std::size_t row_bytes = 0, start = 0;
+  std::size_t first_bit = 0;
+};
+BitLayout bit_layout(const PixelStoreModes& m, int width) {
+  const std::size_t l = std::size_t(m.row_length > 0 ? m.row_length : width);
+  const std::size_t a = std::size_t(std::max(1, m.alignment));
+  BitLayout out;
+  out.row_bytes = ((l + 7) / 8 + a - 1) / a * a;
+  out.start = std::size_t(std::max(0, m.skip_rows)) * out.row_bytes;
+  out.first_bit = std::size_t(std::max(0, m.skip_pixels));
+  return out;
+}
+int bit_shift(const PixelStoreModes& m, std::size_t bit) {
+  return m.lsb_first ? int(bit % 8) : 7 - int(bit % 8);
+}
+
+// Table 4.8 of GL 1.3: the mask an index is packed with.
+std::int64_t index_mask(GLenum type) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+      return 0xFF;
+    case GL_BYTE:
+      return 0x7F;
+    case GL_UNSIGNED_SHORT:
+      return 0xFFFF;
+    case GL_SHORT:
+      return 0x7FFF;
+    case GL_UNSIGNED_INT:
+      return 0xFFFFFFFFll;
+    case GL_INT:
+      return 0x7FFFFFFF;
+    default:
+      return 1;  // GL_BITMAP
+  }
+}
+
+}  // namespace
+
+GLenum check_single_format_type(GLenum format, GLenum type) {
+  if (!is_single_format(format)) return GL_INVALID_ENUM;
+  if (type == GL_BITMAP) return format == GL_DEPTH_COMPONENT ? GL_INVALID_ENUM : GL_NO_ERROR;
+  const TypeInfo ti = type_info(type);
+  if (ti.bytes == 0) return GL_INVALID_ENUM;
+  if (ti.packed != 0) return GL_INVALID_OPERATION;
+  return GL_NO_ERROR;
+}
+
+GLenum check_pixel_format_type(GLenum format, GLenum type) {
+  if (is_single_format(format)) return check_single_format_type(format, type);
+  if (type == GL_BITMAP)
+    return color_format_components(format) == 0 ? GL_INVALID_ENUM : GL_INVALID_OPERATION;
+  return check_color_format_type(format, type);
+}
+
+std::size_t single_image_span(const PixelStoreModes& modes, int width, int height, GLenum type) {
+  if (width <= 0 || height <= 0) return 0;
+  if (type == GL_BITMAP) {
+    const BitLayout b = bit_layout(modes, width);
+    return b.start + std::size_t(height - 1) * b.row_bytes +
+           (b.first_bit + std::size_t(width) + 7) / 8;
+  }
+  return image_span(modes, width, height, GL_RED, type);
+}
+
+std::vector<double> unpack_index_image(const PixelStoreModes& modes, int width, int height,
+                                       GLenum type, const void* data) {
+  const std::size_t count = std::size_t(width) * std::size_t(height);
+  if (data == nullptr) return std::vector<double>(count, 0.0);
+  if (type != GL_BITMAP) return read_raw_components(modes, width, height, GL_RED, type, data);
+  std::vector<double> out(count, 0.0);
+  const BitLayout b = bit_layout(modes, width);
+  const auto* base = static_cast<const unsigned char*>(data) + b.start;
+  for (int j = 0; j < height; ++j) {
+    const unsigned char* row = base + std::size_t(j) * b.row_bytes;
+    for (int i = 0; i < width; ++i) {
+      const std::size_t bit = b.first_bit + std::size_t(i);
+      out[std::size_t(j) * std::size_t(width) + std::size_t(i)] =
+          (row[bit / 8] >> bit_shift(modes, bit)) & 1;
+    }
+  }
+  return out;
+}
+
+std::vector<float> unpack_depth_image(const PixelStoreModes& modes, int width, int height,
+                                      GLenum type, const void* data) {
+  const std::vector<double> raw = unpack_index_image(modes, width, height, type, data);
+  std::vector<float> out(raw.size());
+  for (std::size_t k = 0; k < raw.size(); ++k)
+    out[k] = float(raw_to_unit(type, 0, raw[k]));
+  return out;
+}
+
+void pack_index_image(const PixelStoreModes& modes, int width, int height, GLenum type,
+                      const std::int64_t* indices, void* data) {
+  const std::size_t count = std::size_t(width) * std::size_t(height);
+  if (type == GL_BITMAP) {
+    const BitLayout b = bit_layout(modes, width);
+    auto* base = static_cast<unsigned char*>(data) + b.start;
+    for (int j = 0; j < height; ++j) {
+      unsigned char* row = base + std::size_t(j) * b.row_bytes;
+      for (int i = 0; i < width; ++i) {
+        const std::size_t bit = b.first_bit + std::size_t(i);
+        const auto m = static_cast<unsigned char>(1u << bit_shift(modes, bit));
+        if (indices[std::size_t(j) * std::size_t(width) + std::size_t(i)] & 1) {
+          row[bit / 8] |= m;
+        } else {
+          row[bit / 8] &= static_cast<unsigned char>(~m);
+        }
+      }
+    }
+    return;
+  }
+  std::vector<double> raw(count);
+  const bool is_float = type_info(type).is_float;
+  for (std::size_t k = 0; k < count; ++k)
+    raw[k] = is_float ? double(indices[k]) : double(indices[k] & index_mask(type));
+  write_raw_components(modes, width, height, GL_RED, type, raw.data(), data);
+}
+
+void pack_depth_image(const PixelStoreModes& modes, int width, int height, GLenum type,
+                      const float* depth, void* data) {
+  const std::size_t count = std::size_t(width) * std::size_t(height);
+  std::vector<double> raw(count);
+  for (std::size_t k = 0; k < count; ++k)
+    raw[k] = unit_to_raw(type, 0, std::clamp(double(depth[k]), 0.0, 1.0));
+  write_raw_components(modes, width, height, GL_RED, type, raw.data(), data);
+}
+
+// ---- The pixel transfer --------------------------------------------------------------
+
+namespace {
+
+constexpr int kIToR = GL_PIXEL_MAP_I_TO_R - GL_PIXEL_MAP_I_TO_I;
+constexpr int kRToR = GL_PIXEL_MAP_R_TO_R - GL_PIXEL_MAP_I_TO_I;
+constexpr int kSToS = GL_PIXEL_MAP_S_TO_S - GL_PIXEL_MAP_I_TO_I;
+
+// The index after GL_INDEX_SHIFT and GL_INDEX_OFFSET, as an integer (a shift right drops
+// bits, so the floor).
+std::int64_t shifted_index(const PixelTransfer& t, double index) {
+  const double v = std::ldexp(index, std::clamp(t.index_shift, -64, 64)) + t.index_offset;
+  if (!(v == v)) return 0;
+  return std::int64_t(std::floor(std::clamp(v, -9.0e18, 9.0e18)));
+}
+
+// Entry `index` of a table whose size is a power of two: the index masked by size - 1.
+float masked_entry(const std::vector<float>& table, std::int64_t index) {
+  return table[std::size_t(index & std::int64_t(table.size() - 1))];
+}
+
+}  // namespace
+
+void transfer_rgba(const PixelTransfer& t, float* rgba, std::size_t pixels) {
+  for (std::size_t p = 0; p < pixels; ++p) {
+    float* px = rgba + p * 4;
+    for (int c = 0; c < 4; ++c) {
+      float v = px[c] * t.scale[std::size_t(c)] + t.bias[std::size_t(c)];
+      if (t.map_color) {
+        // The component clamped, scaled to the table's last index and rounded.
+        const std::vector<float>& table = t.maps[std::size_t(kRToR + c)];
+        const double at = std::clamp(double(v), 0.0, 1.0) * double(table.size() - 1);
+        v = table[std::size_t(std::lround(at))];
+      }
+      px[c] = std::clamp(v, 0.0f, 1.0f);
+    }
+  }
+}
+
+std::vector<float> transfer_color_index(const PixelTransfer& t, const double* indices,
+                                        std::size_t count) {
+  std::vector<float> out(count * 4);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::int64_t index = shifted_index(t, indices[k]);
+    for (int c = 0; c < 4; ++c)
+      out[k * 4 + std::size_t(c)] =
+          std::clamp(masked_entry(t.maps[std::size_t(kIToR + c)], index), 0.0f, 1.0f);
+  }
+  return out;
+}
+
+std::int64_t transfer_stencil_index(const PixelTransfer& t, double index) {
+  const std::int64_t v = shifted_index(t, index);
+  if (!t.map_stencil) return v;
+  const float mapped = masked_entry(t.maps[std::size_t(kSToS)], v);
+  return std::int64_t(std::llround(std::clamp(double(mapped), -9.0e18, 9.0e18)));
+}
+
+float transfer_depth(const PixelTransfer& t, float depth) {
+  return std::clamp(depth * t.depth_scale + t.depth_bias, 0.0f, 1.0f);
+}
+
 }  // namespace rastrum::gl

@@ -80,6 +80,9 @@ struct Server {
   GLenum fog_mode = GL_EXP;
   // Evaluators: map enables and grids (GL_EVAL_BIT; AUTO_NORMAL is auto_normal above).
   EvalAttribs eval;
+  // glPixelTransfer and glPixelMap (the maps belong to no attribute group), glPixelZoom.
+  PixelTransfer pixel;
+  double zoom_x = 1, zoom_y = 1;
 };
 
 struct ClientArray {
@@ -162,6 +165,10 @@ struct Context::State {
   // Evaluators: the maps of glMap1 and glMap2 (context_eval.cpp).
   EvalMaps eval_maps;
 
+  // The accumulation buffer (context_accum.cpp): 16-bit signed components, 4 a pixel,
+  // allocated at the framebuffer's size on first use and dropped by a resize.
+  std::vector<std::int16_t> accum;
+
   explicit State(render3d::Framebuffer fb) : framebuffer(std::move(fb)) {}
 
   void set_error(GLenum e) {
@@ -221,6 +228,9 @@ TextureObject& bound_texture(Context::State& s, GLenum target);
 // draw's reference afterwards, so that a later change of the texture copies nothing.
 void prepare_texturing(Context::State& s);
 void release_texturing(Context::State& s);
+
+// glClear(GL_ACCUM_BUFFER_BIT): the clear value inside the scissor box.
+void clear_accum_buffer(Context::State& s);
 
 // Draws the arrays through the pipeline with the current state (matrices from the
 // stacks, clip planes from the enabled equations).

@@ -1,7 +1,7 @@
 # librastrum-gl.so: the C entry points of GL/gl.h and the context API of GL/rastrum.h over
 # the gl module, which is linked in statically. Only gl* and rastrum* symbols are exported.
 add_library(rastrum_gl_shared SHARED context_api.cpp vertex_commands.cpp state_commands.cpp
-            eval_commands.cpp texture_commands.cpp)
+            eval_commands.cpp texture_commands.cpp pixel_commands.cpp)
 add_library(rastrum::gl_shared ALIAS rastrum_gl_shared)
 set_target_properties(rastrum_gl_shared PROPERTIES
   OUTPUT_NAME rastrum-gl

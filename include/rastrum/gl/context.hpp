@@ -153,6 +153,28 @@ class Context {
   void Bitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove,
               GLfloat ymove, const GLubyte* bitmap);
   void PixelStore(GLenum pname, GLint param);
+  // glWindowPos (GL 1.4): the raster position in window coordinates, z in [0, 1] mapped by
+  // the depth range; the raster colour and texture coordinates are the current ones.
+  void WindowPos(GLfloat x, GLfloat y, GLfloat z);
+
+  // -- Pixel rectangles (GL 1.3 sections 3.6 and 4.3) ------------------------------------
+  // Every format of GL 1.3 for an RGBA context (colour formats, GL_COLOR_INDEX through the
+  // pixel maps, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX) in every type, packed ones and
+  // GL_BITMAP included. Only the part that can reach the framebuffer is read or written.
+  void DrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels);
+  void ReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                  void* pixels);
+  void CopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type);
+  void PixelZoom(GLfloat xfactor, GLfloat yfactor);
+  // glPixelTransferf and glPixelTransferi (booleans and integers as floats).
+  void PixelTransfer(GLenum pname, GLfloat param);
+  // Colour maps take values in [0, 1]; the C layer maps glPixelMapuiv/usv's integers.
+  void PixelMap(GLenum map, GLsizei size, const GLfloat* values);
+  void GetPixelMap(GLenum map, GLfloat* values);
+
+  // -- Accumulation buffer (GL 1.3 section 4.2.4) ----------------------------------------
+  void Accum(GLenum op, GLfloat value);
+  void ClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat a);
 
   // -- Textures ---------------------------------------------------------------------------
   // glTexImage1D (height 1) and glTexImage2D; widths and heights include the border.
