@@ -499,8 +499,7 @@ GLenum check_single_format_type(GLenum format, GLenum type) {
 
 GLenum check_pixel_format_type(GLenum format, GLenum type) {
   if (is_single_format(format)) return check_single_format_type(format, type);
-  if (type == GL_BITMAP)
-    return color_format_components(format) == 0 ? GL_INVALID_ENUM : GL_INVALID_OPERATION;
+  if (type == GL_BITMAP) return GL_INVALID_ENUM;  // only the index formats take bitmaps
   return check_color_format_type(format, type);
 }
 
