@@ -6,7 +6,7 @@ endif()
 
 rastrum_test(glapi_tests
   SOURCES conversion_test.cpp entry_points_test.cpp context_api_test.cpp exports_test.cpp
-          eval_entry_points_test.cpp
+          eval_entry_points_test.cpp pixel_entry_points_test.cpp
   LIBS rastrum_gl_shared gmpxx gmp Threads::Threads)
 target_compile_definitions(glapi_tests PRIVATE
   RASTRUM_NM="${CMAKE_NM}"
