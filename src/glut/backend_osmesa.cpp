@@ -52,7 +52,8 @@ class OsmesaSurface final : public Surface {
 
 std::unique_ptr<Surface> create_surface(int width, int height) {
   if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide) return nullptr;
-  OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  // 24 depth, 8 stencil and 16 accumulation bits a component, as rastrum's contexts have.
+  OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, nullptr);
   if (!context) return nullptr;
   return std::make_unique<OsmesaSurface>(context, width, height);
 }

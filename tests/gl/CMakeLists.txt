@@ -18,6 +18,8 @@ rastrum_test(gl_image_compare_tests SOURCES tools/image_compare_test.cpp
 
 # One entry per program in programs/<name>.c; tolerances.txt names each of them.
 set(GL_CORPUS_PROGRAMS
+  accum_antialias
+  accum_motion_blur
   alpha_test
   bezier_curve
   bezier_mesh
@@ -28,9 +30,11 @@ set(GL_CORPUS_PROGRAMS
   clip_planes
   color_mask
   color_material
+  copypixels
   depth_functions
   depth_mask
   display_lists_nested
+  drawpixels_zoom
   face_culling
   fog_modes
   gears
@@ -57,17 +61,19 @@ set(GL_CORPUS_PROGRAMS
   nurbs_outlines
   nurbs_surface_maps
   nurbs_trimmed_surface
+  pixel_transfer_maps
   points_large_smooth
-  polygons_antialiased
   polygon_mode
   polygon_offset
   polygon_stipple
+  polygons_antialiased
   primitives_lines
   primitives_points
   primitives_quads
   primitives_triangles
   projections
   push_attrib
+  readpixels_formats
   rects
   robot_arm
   scene_graph
