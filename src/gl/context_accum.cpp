@@ -2,8 +2,9 @@
 // glClear.
 //
 // Each component is a 16-bit signed integer standing for the value v / 32767 in [-1, 1];
-// every operation computes in float from the stored values and rounds to the nearest
-// integer, clamped to [-32767, 32767], so values outside [-1, 1] saturate. The buffer is
+// every operation computes in float from the stored values, clamps to [-1, 1] (so sums
+// saturate, where GL leaves them undefined) and truncates toward zero to 16 bits, as Mesa
+// does; GL_RETURN rounds to the nearest 8-bit value. The buffer is
 // allocated at the framebuffer's size (zeros) on first use and dropped by a resize.
 #include <algorithm>
 #include <cmath>
@@ -19,7 +20,7 @@ constexpr float kAccumOne = 32767.0f;
 
 std::int16_t to_accum(float v) {
   if (!(v == v)) v = 0;  // NaN
-  return std::int16_t(std::lround(std::clamp(v, -1.0f, 1.0f) * kAccumOne));
+  return std::int16_t(std::trunc(std::clamp(v, -1.0f, 1.0f) * kAccumOne));
 }
 float from_accum(std::int16_t a) {
   return float(a) / kAccumOne;

@@ -682,9 +682,9 @@ TEST(GlAccum, AveragesFramesAsTheClosedForm) {
     for (int f = 0; f < frames; ++f)
       sum += img[std::size_t(f)][std::size_t(k)] / 255.0 / frames;
     const int got = pixel(*c, (k / 4) % 16, k / 64)[std::size_t(k % 4)];
-    // Each 16-bit step is off by at most half a unit of 1/32767: within that of the
-    // exact mean, and its rounding away from the halves.
-    const double bound = 0.5 + frames * 0.5 / 32767 * 255;
+    // Each 16-bit step truncates, by less than 1/32767: within that of the exact mean,
+    // and its rounding away from the halves.
+    const double bound = 0.5 + frames * 1.0 / 32767 * 255;
     ASSERT_LE(std::abs(got - sum * 255), bound);
     const double frac = sum * 255 - std::floor(sum * 255);
     if (std::abs(frac - 0.5) > bound - 0.5) {

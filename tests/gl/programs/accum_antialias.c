@@ -7,22 +7,22 @@
 #define S 96
 
 /* Sub-pixel offsets that keep the scene's edges off pixel centres. */
-static const float jitter[8][2] = {{0.0625f, 0.4375f},  {0.3125f, 0.1875f}, {0.5625f, 0.6875f},
-                                   {0.8125f, 0.9375f},  {0.1875f, 0.8125f}, {0.4375f, 0.3125f},
-                                   {0.6875f, 0.0625f},  {0.9375f, 0.5625f}};
+static const float jitter[8][2] = {{0.0625f, 0.4375f}, {0.3125f, 0.1875f}, {0.5625f, 0.6875f},
+                                   {0.8125f, 0.9375f}, {0.1875f, 0.8125f}, {0.4375f, 0.3125f},
+                                   {0.6875f, 0.0625f}, {0.9375f, 0.5625f}};
 
 static void scene(void) {
   glBegin(GL_TRIANGLES);
-  glColor3f(1.0f, 0.8f, 0.1f);
+  glColor3f(1.0f, 0.8f, 0.2f);
   glVertex2f(8.13f, 10.27f);
   glVertex2f(80.41f, 22.69f);
   glVertex2f(30.77f, 85.33f);
-  glColor3f(0.2f, 0.5f, 1.0f);
+  glColor3f(0.2f, 0.4f, 1.0f);
   glVertex2f(50.21f, 40.38f);
   glVertex2f(90.17f, 70.91f);
   glVertex2f(40.63f, 91.12f);
   glEnd();
-  glColor3f(1.0f, 0.2f, 0.3f);
+  glColor3f(1.0f, 0.2f, 0.4f);
   glBegin(GL_QUADS);
   glVertex2f(60.37f, 5.21f);
   glVertex2f(88.93f, 12.44f);
@@ -35,7 +35,7 @@ static void display(void) {
   int pass;
   GLint bits;
   GLubyte px[4];
-  glClearColor(0.05f, 0.05f, 0.1f, 1.0f);
+  glClearColor(0.0f, 0.0f, 0.2f, 1.0f); /* whole 8-bit steps: no ties */
   glClearAccum(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_ACCUM_BUFFER_BIT);
   for (pass = 0; pass < 8; ++pass) {

@@ -9,12 +9,12 @@
 static void frame(int step) {
   float x = 10.3f + step * 6.1f;
   glClear(GL_COLOR_BUFFER_BIT);
-  glColor3f(1.0f, 0.9f, 0.2f);
+  glColor3f(1.0f, 0.8f, 0.2f); /* whole 8-bit steps: no ties */
   glRectf(x, 20.2f, x + 14.6f, 36.7f);
   glPushMatrix();
   glTranslatef(56.2f, 76.3f, 0.0f);
   glRotatef(step * 7.5f, 0.0f, 0.0f, 1.0f);
-  glColor3f(0.3f, 0.7f, 1.0f);
+  glColor3f(0.2f, 0.6f, 1.0f);
   glRectf(-30.1f, -3.3f, 30.2f, 3.4f);
   glPopMatrix();
 }
@@ -38,8 +38,9 @@ static void display(void) {
   glAccum(GL_RETURN, 1.0f);
   glReadPixels(70, 28, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
   printf("trail (70, 28) %d %d %d\n", px[0], px[1], px[2]);
-  /* A tint added to the lower half, returned through a scissor box and a mask. */
-  glAccum(GL_ADD, 0.125f);
+  /* The lower half darkened, returned through a scissor box and a mask (GL leaves sums
+   * outside [-1, 1] undefined, so none is made). */
+  glAccum(GL_ADD, -0.125f);
   glEnable(GL_SCISSOR_TEST);
   glScissor(0, 0, S, 44);
   glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE);

@@ -24,8 +24,7 @@ static void make_images(void) {
 }
 
 static void display(void) {
-  GLfloat ramp[256], inverse[256], palette_r[16], palette_g[16], palette_b[16],
-      palette_a[16];
+  GLfloat ramp[256], inverse[256], palette_r[16], palette_g[16], palette_b[16], palette_a[16];
   GLubyte px[4];
   GLint size;
   int k;
