@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 
 #include "gl/state_p.hpp"
@@ -200,6 +201,16 @@ void draw_rect(Context::State& s, Kind kind, int width, int height, int n0, int 
   flush();
 }
 
+// Moves the pixel-store modes on by `pixels` and `rows`; false when that leaves GLint's
+// range (no client rectangle is that large).
+bool skip_by(PixelStoreModes& modes, long long pixels, long long rows) {
+  const long long p = (long long)modes.skip_pixels + pixels, r = (long long)modes.skip_rows + rows;
+  if (p > std::numeric_limits<GLint>::max() || r > std::numeric_limits<GLint>::max()) return false;
+  modes.skip_pixels = GLint(p);
+  modes.skip_rows = GLint(r);
+  return true;
+}
+
 // Client memory read one row at a time: the pixel-store modes skip to the part wanted.
 RowFetch client_fetch(const Context::State& s, int width, GLenum format, GLenum type,
                       const void* pixels) {
@@ -208,9 +219,13 @@ RowFetch client_fetch(const Context::State& s, int width, GLenum format, GLenum 
   const gl::PixelTransfer& t = s.server.pixel;
   return [base, format, type, pixels, &t](int m, int lo, int hi, std::vector<float>& out) {
     PixelStoreModes modes = base;
-    modes.skip_pixels += lo;
-    modes.skip_rows += m;
     const int w = hi - lo + 1;
+    if (!skip_by(modes, lo, m)) {
+      out.assign(
+          std::size_t(w) * (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX ? 1 : 4),
+          0.0f);
+      return;
+    }
     if (format == GL_DEPTH_COMPONENT) {
       out = unpack_depth_image(modes, w, 1, type, pixels);
       for (float& d : out)
@@ -307,8 +322,7 @@ void Context::ReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum
   for (long long py = y0; py < y1; ++py) {
     PixelStoreModes modes = s.client.pack;
     if (modes.row_length == 0) modes.row_length = width;
-    modes.skip_pixels += int(x0 - x);
-    modes.skip_rows += int(py - y);
+    if (!skip_by(modes, x0 - x, py - y)) return;
     const int j = int(py);
     if (format == GL_DEPTH_COMPONENT) {
       values.resize(std::size_t(w));

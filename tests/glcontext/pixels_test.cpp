@@ -517,6 +517,39 @@ TEST(GlPixels, DrawnPixelsPassTheFragmentTests) {
   EXPECT_NEAR(pixel(*c, 10, 10)[0], 128, 1);
 }
 
+// Texturing takes the raster position's texture coordinates; fog the raster distance.
+TEST(GlPixels, DrawnPixelsAreTexturedAndFogged) {
+  auto c = make(8, 8);
+  const std::uint8_t texels[8] = {255, 0, 0, 255, 0, 0, 255, 255};  // red, then blue
+  c->TexParameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, float(GL_NEAREST));
+  c->TexParameter(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, float(GL_NEAREST));
+  c->TexImage(GL_TEXTURE_2D, 0, GL_RGBA, 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  c->Enable(GL_TEXTURE_2D);
+  c->TexEnv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, float(GL_MODULATE));
+  const std::uint8_t grey[4] = {128, 128, 128, 255};
+  c->TexCoord(0.75f, 0.5f, 0, 1);  // the blue texel
+  c->WindowPos(1, 1, 0);
+  c->DrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, grey);
+  const auto p = pixel(*c, 1, 1);
+  EXPECT_EQ(p[0], 0);
+  EXPECT_EQ(p[2], 128);
+  c->Disable(GL_TEXTURE_2D);
+  // Linear fog from 0 to 2 at the raster distance 1 (a raster position one unit in front
+  // of the eye): half the fog colour.
+  c->Enable(GL_FOG);
+  c->Fog(GL_FOG_MODE, float(GL_LINEAR));
+  c->Fog(GL_FOG_START, 0.0f);
+  c->Fog(GL_FOG_END, 2.0f);
+  const float white[4] = {1, 1, 1, 1};
+  c->Fog(GL_FOG_COLOR, white);
+  c->MatrixMode(GL_PROJECTION);
+  c->Ortho(-1, 1, -1, 1, 0, 2);
+  c->RasterPos(0, 0, -1, 1);
+  const std::uint8_t black[4] = {0, 0, 0, 255};
+  c->DrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, black);
+  EXPECT_NEAR(pixel(*c, 4, 4)[0], 128, 1);
+}
+
 // ---- CopyPixels ----------------------------------------------------------------------------
 
 TEST(GlPixels, CopyPixelsOverItselfReadsTheOldPixels) {
