@@ -665,6 +665,37 @@ TEST(GlPixels, BadArgumentsRecordErrors) {
   EXPECT_EQ(c->GetError(), GLenum(GL_INVALID_OPERATION));
 }
 
+// A list keeps a copy of the image: one too large to copy records GL_OUT_OF_MEMORY when
+// the list runs, without allocating it.
+TEST(GlPixels, HugeCompiledImagesAreRefused) {
+  auto c = make(8, 8);
+  const GLuint list = c->GenLists(1);
+  c->NewList(list, GL_COMPILE);
+  c->DrawPixels(1 << 20, 1 << 20, GL_RGBA, GL_FLOAT, nullptr);
+  c->EndList();
+  EXPECT_EQ(c->GetError(), GLenum(GL_NO_ERROR));
+  c->CallList(list);
+  EXPECT_EQ(c->GetError(), GLenum(GL_OUT_OF_MEMORY));
+}
+
+TEST(GlPixels, ColourIndexBitmapsGoThroughTheMaps) {
+  auto c = make(8, 8);
+  const float red[2] = {0.2f, 1}, blue[2] = {1, 0};
+  c->PixelMap(GL_PIXEL_MAP_I_TO_R, 2, red);
+  c->PixelMap(GL_PIXEL_MAP_I_TO_B, 2, blue);
+  const std::uint8_t bits[2] = {0xA0, 0x40};  // rows 10100000 and 01000000
+  c->PixelStore(GL_UNPACK_ALIGNMENT, 1);
+  c->PixelStore(GL_UNPACK_LSB_FIRST, 0);
+  c->WindowPos(0, 0, 0);
+  c->DrawPixels(3, 2, GL_COLOR_INDEX, GL_BITMAP, bits);
+  const int expect[2][3] = {{1, 0, 1}, {0, 1, 0}};
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(pixel(*c, i, j)[0], expect[j][i] ? 255 : 51);
+      EXPECT_EQ(pixel(*c, i, j)[2], expect[j][i] ? 0 : 255);
+    }
+}
+
 // A rectangle far larger than the framebuffer reads and writes only its visible part.
 TEST(GlPixels, HugeRectanglesTouchOnlyTheFramebuffer) {
   auto c = make(8, 8);
