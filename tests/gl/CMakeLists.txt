@@ -63,10 +63,10 @@ set(GL_CORPUS_PROGRAMS
   nurbs_trimmed_surface
   pixel_transfer_maps
   points_large_smooth
+  polygons_antialiased
   polygon_mode
   polygon_offset
   polygon_stipple
-  polygons_antialiased
   primitives_lines
   primitives_points
   primitives_quads
