@@ -90,11 +90,13 @@ set(GL_CORPUS_PROGRAMS
   tess_star_holes
   texgen_sphere_map
   texture_1d_texgen
+  texture_alpha_foliage
   texture_border_texels
   texture_copy_subimage
   texture_env_modes
   texture_glu_mipmaps
   texture_mipmap_plane
+  texture_objects_lists
   texture_wrap_modes
   vertex_arrays
   vertex_variants
