@@ -72,9 +72,22 @@ class TextureSampler {
     last_level_ = texture_complete(t) ? texture_last_level(t) : t.base_level;
     const RgbaF b = widen_border(texture_base(t), t.border_color);
     border_ = {b.r, b.g, b.b, b.a};
+    // The common case, sampled without the general path's checks: one 2D level of RGB or
+    // RGBA texels without a border, filtered the same way both ways, wrapping by repeating
+    // or clamping to the edge (no texel outside the level can be reached).
+    const auto inside = [](TextureWrap w) {
+      return w == TextureWrap::repeat || w == TextureWrap::clamp_to_edge;
+    };
+    const TextureLevel* l =
+        std::size_t(base_level_) < t.levels.size() ? &t.levels[std::size_t(base_level_)] : nullptr;
+    direct_ = l != nullptr && !one_d_ && l->border == 0 && l->width > 0 && l->height > 0 &&
+              (l->base == TextureBase::rgba || l->base == TextureBase::rgb) &&
+              inside(t.wrap_s) && inside(t.wrap_t) && t.min_filter == t.mag_filter &&
+              (t.min_filter == TextureFilter::linear || t.min_filter == TextureFilter::nearest);
   }
 
   Texel4 sample(float s, float tc, float lambda) const {
+    if (direct_) return direct(s, tc);
     lambda = std::isnan(lambda) ? t_->min_lod : std::clamp(lambda, t_->min_lod, t_->max_lod);
     const int base = base_level_;
     if (lambda <= c_) return level(base, t_->mag_filter == TextureFilter::linear, s, tc);
@@ -206,7 +219,28 @@ class TextureSampler {
     return mix(bottom, top, y.a);
   }
 
+  // The direct case: the texel fetch without the border test, widened by its base.
+  Texel4 texel(const TextureLevel& l, int i, int j) const {
+    const Rgba8 t = l.texels[std::size_t(j) * std::size_t(l.width) + std::size_t(i)];
+    return {kUnitOfByte[t.r], kUnitOfByte[t.g], kUnitOfByte[t.b],
+            l.base == TextureBase::rgba ? kUnitOfByte[t.a] : 1.0f};
+  }
+
+  // The same arithmetic as level() in the same order, so the results are the same bits.
+  Texel4 direct(float s, float tc) const {
+    const TextureLevel& l = t_->levels[std::size_t(base_level_)];
+    if (t_->mag_filter == TextureFilter::nearest) {
+      return texel(l, wrap_nearest(t_->wrap_s, s, l.width), wrap_nearest(t_->wrap_t, tc, l.height));
+    }
+    const Taps x = wrap_linear(t_->wrap_s, s, l.width);
+    const Taps y = wrap_linear(t_->wrap_t, tc, l.height);
+    const Texel4 bottom = mix(texel(l, x.i0, y.i0), texel(l, x.i1, y.i0), x.a);
+    const Texel4 top = mix(texel(l, x.i0, y.i1), texel(l, x.i1, y.i1), x.a);
+    return mix(bottom, top, y.a);
+  }
+
   const Texture* t_ = nullptr;
+  bool direct_ = false;
   bool one_d_ = false;
   float c_ = 0;
   int base_level_ = 0, last_level_ = 0;
