@@ -9,3 +9,10 @@ namespace rastrum::glapi {
 rastrum::gl::Context* current_context();
 
 }  // namespace rastrum::glapi
+
+// Runs `expr` (a Context method call) on the current context, if there is one: every gl*
+// entry point without a return value forwards this way.
+#define RASTRUM_GL_CALL(expr)                                                                   \
+  do {                                                                                          \
+    if (rastrum::gl::Context* gl_context = rastrum::glapi::current_context()) gl_context->expr; \
+  } while (0)

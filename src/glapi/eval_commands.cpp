@@ -7,11 +7,6 @@
 using rastrum::gl::Context;
 using rastrum::glapi::current_context;
 
-#define RASTRUM_GL_CALL(expr)                                      \
-  do {                                                             \
-    if (Context* gl_context = current_context()) gl_context->expr; \
-  } while (0)
-
 void glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order,
              const GLfloat* points) {
   RASTRUM_GL_CALL(Map1(target, u1, u2, stride, order, points));

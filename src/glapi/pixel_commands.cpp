@@ -11,11 +11,6 @@
 using rastrum::gl::Context;
 using rastrum::glapi::current_context;
 
-#define RASTRUM_GL_CALL(expr)                                      \
-  do {                                                             \
-    if (Context* gl_context = current_context()) gl_context->expr; \
-  } while (0)
-
 namespace {
 
 // Index maps hold integers, colour maps values in [0, 1]: an unsigned integer of b bits

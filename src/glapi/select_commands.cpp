@@ -6,11 +6,6 @@
 using rastrum::gl::Context;
 using rastrum::glapi::current_context;
 
-#define RASTRUM_GL_CALL(expr)                                      \
-  do {                                                             \
-    if (Context* gl_context = current_context()) gl_context->expr; \
-  } while (0)
-
 extern "C" {
 
 GLAPI GLint APIENTRY glRenderMode(GLenum mode) {

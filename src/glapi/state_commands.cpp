@@ -17,11 +17,6 @@ using rastrum::glapi::current_context;
 using rastrum::glapi::direct;
 using rastrum::glapi::round_to_int;
 
-#define RASTRUM_GL_CALL(expr)                                      \
-  do {                                                             \
-    if (Context* gl_context = current_context()) gl_context->expr; \
-  } while (0)
-
 namespace {
 
 // How many values a vector parameter holds; a name the Context rejects gets 1, so that only

@@ -16,11 +16,6 @@ using rastrum::glapi::current_context;
 using rastrum::glapi::direct;
 using rastrum::glapi::round_to_int;
 
-#define RASTRUM_GL_CALL(expr)                                      \
-  do {                                                             \
-    if (Context* gl_context = current_context()) gl_context->expr; \
-  } while (0)
-
 namespace {
 
 using Values = std::array<GLfloat, 4>;
@@ -53,6 +48,16 @@ void to_ints(const Values& values, GLenum pname, GLint* params) {
     if (std::isnan(values[k])) return;
   for (int k = 0; k < count; ++k)
     params[k] = is_colour(pname) ? color_to_int(values[k]) : round_to_int(values[k]);
+}
+
+// A query in integers: the Context's float query, converted when it wrote anything.
+template <class Query>
+void query_ints(Query&& query, GLenum pname, GLint* params) {
+  Context* context = current_context();
+  if (context == nullptr) return;
+  Values values = unwritten();
+  query(*context, values.data());
+  to_ints(values, pname, params);
 }
 
 }  // namespace
@@ -114,21 +119,14 @@ void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat* params) {
   RASTRUM_GL_CALL(GetTexParameter(target, pname, params));
 }
 void glGetTexParameteriv(GLenum target, GLenum pname, GLint* params) {
-  Context* context = current_context();
-  if (context == nullptr) return;
-  Values values = unwritten();
-  context->GetTexParameter(target, pname, values.data());
-  to_ints(values, pname, params);
+  query_ints([&](Context& c, GLfloat* v) { c.GetTexParameter(target, pname, v); }, pname, params);
 }
 void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat* params) {
   RASTRUM_GL_CALL(GetTexLevelParameter(target, level, pname, params));
 }
 void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
-  Context* context = current_context();
-  if (context == nullptr) return;
-  Values values = unwritten();
-  context->GetTexLevelParameter(target, level, pname, values.data());
-  to_ints(values, pname, params);
+  query_ints([&](Context& c, GLfloat* v) { c.GetTexLevelParameter(target, level, pname, v); },
+             pname, params);
 }
 
 void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
@@ -148,11 +146,7 @@ void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
   RASTRUM_GL_CALL(GetTexEnv(target, pname, params));
 }
 void glGetTexEnviv(GLenum target, GLenum pname, GLint* params) {
-  Context* context = current_context();
-  if (context == nullptr) return;
-  Values values = unwritten();
-  context->GetTexEnv(target, pname, values.data());
-  to_ints(values, pname, params);
+  query_ints([&](Context& c, GLfloat* v) { c.GetTexEnv(target, pname, v); }, pname, params);
 }
 
 void glTexGend(GLenum coord, GLenum pname, GLdouble param) {

@@ -11,11 +11,6 @@ using rastrum::glapi::color_component;
 using rastrum::glapi::current_context;
 using rastrum::glapi::direct;
 
-#define RASTRUM_GL_CALL(expr)                                      \
-  do {                                                             \
-    if (Context* gl_context = current_context()) gl_context->expr; \
-  } while (0)
-
 // glVertex and glRasterPos: two to four coordinates; z defaults to 0 and w to 1.
 #define RASTRUM_POSITION_VARIANTS(Command, Method, T, suffix)                        \
   void gl##Command##2##suffix(T x, T y) {                                            \

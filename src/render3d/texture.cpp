@@ -59,22 +59,7 @@ bool texture_complete(const Texture& t) {
 }
 
 RgbaF widen_texel(TextureBase base, Rgba8 texel) {
-  const RgbaF c = to_float(texel);
-  switch (base) {
-    case TextureBase::alpha:
-      return {0, 0, 0, c.a};
-    case TextureBase::luminance:
-      return {c.r, c.r, c.r, 1};
-    case TextureBase::luminance_alpha:
-      return {c.r, c.r, c.r, c.a};
-    case TextureBase::intensity:
-      return {c.r, c.r, c.r, c.r};
-    case TextureBase::rgb:
-      return {c.r, c.g, c.b, 1};
-    case TextureBase::rgba:
-      return c;
-  }
-  return c;
+  return widen_border(base, to_float(texel));  // the clamp of a border colour changes nothing
 }
 
 RgbaF widen_border(TextureBase base, RgbaF b) {
@@ -103,8 +88,8 @@ RgbaF sample_texture(const Texture& t, float s, float tc, float lambda) {
 }
 
 RgbaF apply_texture_env(TextureEnvMode mode, TextureBase base, RgbaF f, RgbaF c, RgbaF env) {
-  const detail::Texel4 out = detail::combine_env(mode, base, {f.r, f.g, f.b, f.a},
-                                                 {c.r, c.g, c.b, c.a}, {env.r, env.g, env.b, env.a});
+  const detail::Texel4 out = detail::combine_env(
+      mode, base, {f.r, f.g, f.b, f.a}, {c.r, c.g, c.b, c.a}, {env.r, env.g, env.b, env.a});
   return {out.r, out.g, out.b, out.a};
 }
 
