@@ -2,6 +2,7 @@ rastrum_module(render3d
   SOURCES
     transform3d.cpp
     texture.cpp
+    texture_spans.cpp
     matrix_stack.cpp
     pipeline.cpp
     clip.cpp

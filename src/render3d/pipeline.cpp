@@ -17,6 +17,7 @@
 
 #include "render3d/clip_p.hpp"
 #include "render3d/raster3d_p.hpp"
+#include "render3d/texture_spans_p.hpp"
 #include "render3d/worker_pool_p.hpp"
 
 namespace rastrum::render3d {
@@ -614,10 +615,12 @@ void Renderer::Impl::prepare(Framebuffer& target, const RenderState& s) {
   }
   fragment.stencil = s.stencil;
   fragment.stencil.ref = std::clamp(s.stencil.ref, 0, 255);
-  fragment.general = textured || s.stencil.enabled || s.fog.enabled || o.alpha_test || o.blend || o.logic ||
-                     o.write_mask != 0xFFFFFFFFu || fragment.polygon_stipple != nullptr ||
-                     fragment.line_stipple || offset || unfilled || s.point_smooth ||
-                     s.line_smooth || s.polygon_smooth;
+  fragment.general = textured || s.stencil.enabled || s.fog.enabled || o.alpha_test || o.blend ||
+                     o.logic || o.write_mask != 0xFFFFFFFFu ||
+                     fragment.polygon_stipple != nullptr || fragment.line_stipple || offset ||
+                     unfilled || s.point_smooth || s.line_smooth || s.polygon_smooth;
+  fragment.tex_span =
+      textured && detail::textured_span_kernel_available() && detail::textured_span_suits(fragment);
   grid = detail::tile_grid(target.width(), target.height());
 }
 

@@ -11,6 +11,7 @@
 #include "render3d/coverage_p.hpp"
 #include "render3d/raster3d_p.hpp"
 #include "render3d/raster3d_spans_p.hpp"
+#include "render3d/texture_spans_p.hpp"
 
 namespace rastrum::render3d::detail {
 
@@ -615,6 +616,13 @@ std::uint64_t raster_triangle_general(const FragmentState& s, const Chunk& chunk
       if (general_fragment(s, at, z, c, f, covered)) ++written;
     }
   };
+  if (s.tex_span) {
+    edge_spans(triangle_edges(t.x, t.y), r.ymin, r.ymax, r.xmin, r.xmax,
+               [&](std::int64_t j, std::int64_t i0, std::int64_t i1) {
+                 written += textured_span_avx2(s, t, planes, j, i0, i1);
+               });
+    return written;
+  }
   if (!s.polygon_smooth) {
     const auto whole = [](std::int64_t, std::int64_t) { return 1.0f; };
     edge_spans(triangle_edges(t.x, t.y), r.ymin, r.ymax, r.xmin, r.xmax,

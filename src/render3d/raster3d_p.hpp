@@ -73,6 +73,7 @@ struct FragmentState {
   int tex_varying = 0;
   bool tex_lod = false;                 // the filters depend on the level of detail
   StencilState stencil;                 // general path
+  bool tex_span = false;                // textured triangles take textured_span_avx2
   float tex_width = 1, tex_height = 1;  // the base level's size, for the level of detail
 };
 

@@ -81,10 +81,14 @@ class TextureSampler {
     const TextureLevel* l =
         std::size_t(base_level_) < t.levels.size() ? &t.levels[std::size_t(base_level_)] : nullptr;
     direct_ = l != nullptr && !one_d_ && l->border == 0 && l->width > 0 && l->height > 0 &&
-              (l->base == TextureBase::rgba || l->base == TextureBase::rgb) &&
-              inside(t.wrap_s) && inside(t.wrap_t) && t.min_filter == t.mag_filter &&
+              (l->base == TextureBase::rgba || l->base == TextureBase::rgb) && inside(t.wrap_s) &&
+              inside(t.wrap_t) && t.min_filter == t.mag_filter &&
               (t.min_filter == TextureFilter::linear || t.min_filter == TextureFilter::nearest);
   }
+
+  // The common case of the constructor's comment, and its texture.
+  bool is_direct() const { return direct_; }
+  const Texture& texture() const { return *t_; }
 
   Texel4 sample(float s, float tc, float lambda) const {
     if (direct_) return direct(s, tc);
@@ -98,9 +102,8 @@ class TextureSampler {
         return level(base, true, s, tc);
       case TextureFilter::nearest_mipmap_nearest:
       case TextureFilter::linear_mipmap_nearest: {
-        const int d = lambda <= 0.5f
-                          ? base
-                          : std::min(last_level_, base + int(std::ceil(lambda + 0.5f)) - 1);
+        const int d =
+            lambda <= 0.5f ? base : std::min(last_level_, base + int(std::ceil(lambda + 0.5f)) - 1);
         return level(d, t_->min_filter == TextureFilter::linear_mipmap_nearest, s, tc);
       }
       case TextureFilter::nearest_mipmap_linear:

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "rastrum/render3d/pipeline.hpp"
+#include "render3d/texture_spans_p.hpp"
 #include "support/splitmix.hpp"
 
 namespace {
@@ -75,9 +76,9 @@ RgbaF fetch(const Texture& t, const TextureLevel& l, int i, int j) {
 constexpr TextureWrap kWraps[] = {TextureWrap::repeat, TextureWrap::clamp,
                                   TextureWrap::clamp_to_edge, TextureWrap::clamp_to_border,
                                   TextureWrap::mirrored_repeat};
-constexpr TextureBase kBases[] = {TextureBase::alpha,     TextureBase::luminance,
-                                  TextureBase::luminance_alpha, TextureBase::intensity,
-                                  TextureBase::rgb,       TextureBase::rgba};
+constexpr TextureBase kBases[] = {
+    TextureBase::alpha,     TextureBase::luminance, TextureBase::luminance_alpha,
+    TextureBase::intensity, TextureBase::rgb,       TextureBase::rgba};
 
 TEST(Texture, NearestSamplingIsTheSpecificationsTexel) {
   Rng rng{11};
@@ -295,8 +296,7 @@ TEST(Texture, EnvironmentFunctionsAreTheTables) {
                     std::uint8_t(rng.next())};
     const RgbaF c = widen_texel(base, raw);
     // The texture's own components: Rt Gt Bt At, Lt (red of the stored texel), It.
-    const float rt = raw.r / 255.0f, gt = raw.g / 255.0f, bt = raw.b / 255.0f,
-                at = raw.a / 255.0f;
+    const float rt = raw.r / 255.0f, gt = raw.g / 255.0f, bt = raw.b / 255.0f, at = raw.a / 255.0f;
     const float lt = rt, it = rt;
     float er = f.r, eg = f.g, eb = f.b, ea = f.a;
     using B = TextureBase;
@@ -334,10 +334,12 @@ TEST(Texture, EnvironmentFunctionsAreTheTables) {
         if (base == B::luminance_alpha) mix(lt), ea = f.a * at;
         if (base == B::intensity) mix(it), ea = f.a * (1 - it) + env.a * it;
         if (base == B::rgb) {
-          rgb(f.r * (1 - rt) + env.r * rt, f.g * (1 - gt) + env.g * gt, f.b * (1 - bt) + env.b * bt);
+          rgb(f.r * (1 - rt) + env.r * rt, f.g * (1 - gt) + env.g * gt,
+              f.b * (1 - bt) + env.b * bt);
         }
         if (base == B::rgba) {
-          rgb(f.r * (1 - rt) + env.r * rt, f.g * (1 - gt) + env.g * gt, f.b * (1 - bt) + env.b * bt);
+          rgb(f.r * (1 - rt) + env.r * rt, f.g * (1 - gt) + env.g * gt,
+              f.b * (1 - bt) + env.b * bt);
           ea = f.a * at;
         }
         break;
@@ -419,8 +421,8 @@ TEST(TexturedRaster, PerspectiveTextureCoordinatesAreExact) {
     s.texture.env_mode = TextureEnvMode::replace;
     // A quad from near to far, tilted at random.
     const double z0 = -rng.uniform(1.2, 2), z1 = -rng.uniform(3, 8);
-    const float pos[] = {-1.5f, -1, float(z0), 1.5f, -1, float(z0),
-                         1.5f,  1,  float(z1), -1.5f, 1, float(z1)};
+    const float pos[] = {-1.5f, -1, float(z0), 1.5f,  -1, float(z0),
+                         1.5f,  1,  float(z1), -1.5f, 1,  float(z1)};
     const float tex[] = {0, 0, 1, 0, 1, 1, 0, 1};
     VertexArrays a;
     a.count = 4;
@@ -451,6 +453,70 @@ TEST(TexturedRaster, PerspectiveTextureCoordinatesAreExact) {
     }
   }
   EXPECT_GT(checked, 15000);
+}
+
+// The eight-pixel textured span kernel draws every pixel, depth and count the general path
+// draws, over random textures, filters, wrap modes, environments, shading, perspective and
+// depth functions (where the processor runs it; elsewhere both are the general path).
+TEST(TexturedRaster, TheSpanKernelEqualsTheGeneralPath) {
+  Rng rng{18};
+  const TextureWrap wraps[] = {TextureWrap::repeat, TextureWrap::clamp_to_edge};
+  for (int trial = 0; trial < 120; ++trial) {
+    auto texture = std::make_shared<Texture>();
+    const int w = 1 << rng.below(6), h = 1 << rng.below(6);
+    texture->levels.push_back(
+        random_level(rng, w, h, 0, false, rng.below(2) ? TextureBase::rgba : TextureBase::rgb));
+    texture->min_filter = texture->mag_filter =
+        rng.below(2) ? TextureFilter::linear : TextureFilter::nearest;
+    texture->wrap_s = wraps[rng.below(2)];
+    texture->wrap_t = wraps[rng.below(2)];
+    RenderState s;
+    s.set_viewport_to(61, 53);
+    s.projection =
+        rng.below(2) ? *gl_frustum(-1, 1, -1, 1, 1, 10) : *gl_ortho(-1, 1, -1, 1, -10, 10);
+    s.texture.texture = texture;
+    s.texture.env_mode = rng.below(2) ? TextureEnvMode::modulate : TextureEnvMode::replace;
+    s.shade_model = rng.below(3) == 0 ? ShadeModel::flat : ShadeModel::smooth;
+    s.depth_test = rng.below(2) == 0;
+    s.depth_func = CompareFunc(rng.below(8));
+    s.depth_mask = rng.below(4) != 0;
+    const int tris = 1 + int(rng.below(6));
+    std::vector<float> pos, col, tex;
+    for (int k = 0; k < 3 * tris; ++k) {
+      pos.insert(pos.end(), {float(rng.uniform(-1.5, 1.5)), float(rng.uniform(-1.5, 1.5)),
+                             float(rng.uniform(-8, -1.2))});
+      col.insert(col.end(), {float(rng.unit()), float(rng.unit()), float(rng.unit()),
+                             float(rng.uniform(-0.2, 1.2))});
+      tex.insert(tex.end(), {float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 0,
+                             float(rng.uniform(0.5, 2))});
+    }
+    VertexArrays a;
+    a.count = std::size_t(3 * tris);
+    a.positions = {pos.data(), 3, 0};
+    a.colors = {col.data(), 4, 0};
+    a.texcoords = {tex.data(), 4, 0};
+    DrawCall call;
+    call.mode = Primitive::triangles;
+    call.count = a.count;
+    Framebuffer images[2] = {*Framebuffer::create(61, 53), *Framebuffer::create(61, 53)};
+    std::uint64_t fragments[2];
+    for (int pass = 0; pass < 2; ++pass) {
+      detail::use_textured_span_kernel(pass == 0);
+      Renderer renderer(1 + int(rng.below(3)));
+      images[pass].clear_color({10, 20, 30, 40});
+      images[pass].clear_depth(0.7);
+      ASSERT_TRUE(renderer.draw(images[pass], s, a, call).ok());
+      renderer.flush();
+      fragments[pass] = renderer.last_stats().fragments;
+    }
+    detail::use_textured_span_kernel(true);
+    for (std::size_t p = 0; p < images[0].color().pixels().size(); ++p) {
+      ASSERT_EQ(images[0].color().pixels()[p], images[1].color().pixels()[p])
+          << "trial " << trial << " pixel " << p;
+      ASSERT_EQ(images[0].depth()[p], images[1].depth()[p]) << "trial " << trial;
+    }
+    EXPECT_EQ(fragments[0], fragments[1]) << "trial " << trial;
+  }
 }
 
 }  // namespace
