@@ -1,5 +1,5 @@
-// Gears, W1, W3 and two texturing workloads through the OpenGL 1.x C API: rastrum's librastrum-gl beside Mesa
-// llvmpipe (OSMesa) at the same thread count. Both run the same program
+// Gears, W1, W3 and two texturing workloads through the OpenGL 1.x C API: rastrum's librastrum-gl
+// beside Mesa llvmpipe (OSMesa) at the same thread count. Both run the same program
 // (gl_frames/gl_frames.cpp, built twice) in child processes, so the two GL libraries never
 // share a process and both pay the same round trip per frame.
 //

@@ -296,10 +296,10 @@ std::vector<std::vector<GLubyte>> texture_levels() {
           const auto at = [&](int x, int y) {
             return int(from[(std::size_t(y) * size + x) * 4 + c]);
           };
-          next[(std::size_t(j) * half + i) * 4 + c] = GLubyte(
-              (at(2 * i, 2 * j) + at(2 * i + 1, 2 * j) + at(2 * i, 2 * j + 1) +
-               at(2 * i + 1, 2 * j + 1) + 2) /
-              4);
+          next[(std::size_t(j) * half + i) * 4 + c] =
+              GLubyte((at(2 * i, 2 * j) + at(2 * i + 1, 2 * j) + at(2 * i, 2 * j + 1) +
+                       at(2 * i + 1, 2 * j + 1) + 2) /
+                      4);
         }
     levels.push_back(std::move(next));
     size = half;

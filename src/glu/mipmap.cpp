@@ -44,8 +44,7 @@ struct Raw {
 // Area-weighted resampling: each output pixel is the mean of the input over its footprint
 // (the input scaled to the output's size), so shrinking averages and growing replicates,
 // blending where a footprint straddles two input pixels. Values in [0, 1] units.
-std::vector<double> resample(const std::vector<double>& in, int wi, int hi, int n, int wo,
-                             int ho) {
+std::vector<double> resample(const std::vector<double>& in, int wi, int hi, int n, int wo, int ho) {
   std::vector<double> out(std::size_t(wo) * std::size_t(ho) * std::size_t(n), 0.0);
   const double sx = double(wi) / wo, sy = double(hi) / ho;
   std::vector<double> acc(static_cast<std::size_t>(n));
@@ -63,7 +62,8 @@ std::vector<double> resample(const std::vector<double>& in, int wi, int hi, int 
           if (wx <= 0) continue;
           const double w = wx * wy;
           area += w;
-          const double* p = &in[(std::size_t(y) * std::size_t(wi) + std::size_t(x)) * std::size_t(n)];
+          const double* p =
+              &in[(std::size_t(y) * std::size_t(wi) + std::size_t(x)) * std::size_t(n)];
           for (int c = 0; c < n; ++c)
             acc[std::size_t(c)] += w * p[c];
         }
@@ -105,10 +105,10 @@ Raw halve(const Raw& in, bool is_float) {
         double sum = 0;
         for (int y = 0; y < fy; ++y)
           for (int x = 0; x < fx; ++x)
-            sum += in.v[((std::size_t(j * fy + y) * std::size_t(in.width)) +
-                         std::size_t(i * fx + x)) *
-                            std::size_t(in.n) +
-                        std::size_t(c)];
+            sum +=
+                in.v[((std::size_t(j * fy + y) * std::size_t(in.width)) + std::size_t(i * fx + x)) *
+                         std::size_t(in.n) +
+                     std::size_t(c)];
         const double mean = sum / (fx * fy);
         out.v[(std::size_t(j) * std::size_t(out.width) + std::size_t(i)) * std::size_t(in.n) +
               std::size_t(c)] = is_float ? mean : std::floor(mean + 0.5);
@@ -132,12 +132,11 @@ int nearest_power(int v) {
 // Sends one level with tight packing, the caller's unpack modes restored afterwards.
 void upload(GLenum target, int dims, GLint level, GLint internal, const Raw& img, GLenum format,
             GLenum type, const PixelStoreModes& saved) {
-  std::vector<unsigned char> bytes(
-      px::image_span(PixelStoreModes{false, false, 0, 0, 0, 1}, img.width, img.height, format,
-                     type) +
-      8);
-  px::write_raw_components(PixelStoreModes{false, false, 0, 0, 0, 1}, img.width, img.height,
-                           format, type, img.v.data(), bytes.data());
+  std::vector<unsigned char> bytes(px::image_span(PixelStoreModes{false, false, 0, 0, 0, 1},
+                                                  img.width, img.height, format, type) +
+                                   8);
+  px::write_raw_components(PixelStoreModes{false, false, 0, 0, 0, 1}, img.width, img.height, format,
+                           type, img.v.data(), bytes.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);

@@ -259,8 +259,8 @@ void textured_reflection(Context& c, int width, int height) {
       for (int i = 0; i < half; ++i)
         for (int ch = 0; ch < 3; ++ch) {
           const auto at = [&](int x, int y) {
-            return int(level[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 3 +
-                             std::size_t(ch)]);
+            return int(
+                level[(std::size_t(y) * std::size_t(size) + std::size_t(x)) * 3 + std::size_t(ch)]);
           };
           next[(std::size_t(j) * std::size_t(half) + std::size_t(i)) * 3 + std::size_t(ch)] =
               GLubyte((at(2 * i, 2 * j) + at(2 * i + 1, 2 * j) + at(2 * i, 2 * j + 1) +

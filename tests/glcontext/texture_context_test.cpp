@@ -98,9 +98,14 @@ TEST(GlTextures, ImagesRoundTripThroughEveryFormatAndType) {
   auto c = make();
   Rng rng{91};
   const GLenum formats[] = {GL_RGBA, GL_RGB, GL_BGRA, GL_BGR};
-  const GLenum types[] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_8_8_8_8_REV,
-                          GL_FLOAT, GL_UNSIGNED_SHORT, GL_UNSIGNED_SHORT_5_6_5,
-                          GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_1_5_5_5_REV,
+  const GLenum types[] = {GL_UNSIGNED_BYTE,
+                          GL_UNSIGNED_INT_8_8_8_8,
+                          GL_UNSIGNED_INT_8_8_8_8_REV,
+                          GL_FLOAT,
+                          GL_UNSIGNED_SHORT,
+                          GL_UNSIGNED_SHORT_5_6_5,
+                          GL_UNSIGNED_SHORT_4_4_4_4,
+                          GL_UNSIGNED_SHORT_1_5_5_5_REV,
                           GL_UNSIGNED_BYTE_3_3_2};
   int checked = 0;
   for (GLenum format : formats) {
@@ -233,7 +238,7 @@ TEST(GlTextures, DisplayListsKeepTheImageOfCompileTime) {
   c->TexImage(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, red);
   c->EndList();
   EXPECT_EQ(level_int(*c, GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 0);  // compiled, not run
-  red[0] = 0;  // the list copied the image
+  red[0] = 0;                                                       // the list copied the image
   c->CallList(list);
   GLubyte back[4];
   c->GetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back);

@@ -190,15 +190,15 @@ static GLint proxy_width = 0;
 void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint internal, GLsizei width,
                              GLint border, GLenum format, GLenum type, const void*) {
   if (target == GL_PROXY_TEXTURE_1D) proxy_width = width;
-  add("teximage1d", {double(target), double(level), double(internal), double(width),
-                     double(border), double(format), double(type)});
+  add("teximage1d", {double(target), double(level), double(internal), double(width), double(border),
+                     double(format), double(type)});
 }
 void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internal, GLsizei width,
                              GLsizei height, GLint border, GLenum format, GLenum type,
                              const void*) {
   if (target == GL_PROXY_TEXTURE_2D) proxy_width = width;
-  add("teximage2d", {double(target), double(level), double(internal), double(width),
-                     double(height), double(border), double(format), double(type)});
+  add("teximage2d", {double(target), double(level), double(internal), double(width), double(height),
+                     double(border), double(format), double(type)});
 }
 void GLAPIENTRY glGetTexLevelParameteriv(GLenum, GLint, GLenum, GLint* params) {
   params[0] = proxy_width;

@@ -52,8 +52,8 @@ TEST(GluImages, ScaleImageIsTheAreaAverage) {
     std::vector<GLubyte> out(std::size_t(wo * ho * 3) + 16, 0);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    ASSERT_EQ(gluScaleImage(GL_RGB, wi, hi, GL_UNSIGNED_BYTE, in.data(), wo, ho,
-                            GL_UNSIGNED_BYTE, out.data()),
+    ASSERT_EQ(gluScaleImage(GL_RGB, wi, hi, GL_UNSIGNED_BYTE, in.data(), wo, ho, GL_UNSIGNED_BYTE,
+                            out.data()),
               0);
     std::vector<double> src(in.begin(), in.end());
     const std::vector<double> expected = area_average(src, wi, hi, 3, wo, ho);
@@ -63,13 +63,13 @@ TEST(GluImages, ScaleImageIsTheAreaAverage) {
           << trial << " " << wi << "x" << hi << " -> " << wo << "x" << ho;
     }
   }
-  EXPECT_EQ(gluScaleImage(GL_RGB, -1, 1, GL_UNSIGNED_BYTE, nullptr, 1, 1, GL_UNSIGNED_BYTE,
-                          nullptr),
-            GLU_INVALID_VALUE);
+  EXPECT_EQ(
+      gluScaleImage(GL_RGB, -1, 1, GL_UNSIGNED_BYTE, nullptr, 1, 1, GL_UNSIGNED_BYTE, nullptr),
+      GLU_INVALID_VALUE);
   EXPECT_EQ(gluScaleImage(GL_RGB, 1, 1, GL_BITMAP, nullptr, 1, 1, GL_UNSIGNED_BYTE, nullptr),
             GLU_INVALID_ENUM);
-  EXPECT_EQ(gluScaleImage(GL_RGBA, 1, 1, GL_UNSIGNED_SHORT_5_6_5, nullptr, 1, 1,
-                          GL_UNSIGNED_BYTE, nullptr),
+  EXPECT_EQ(gluScaleImage(GL_RGBA, 1, 1, GL_UNSIGNED_SHORT_5_6_5, nullptr, 1, 1, GL_UNSIGNED_BYTE,
+                          nullptr),
             GLU_INVALID_OPERATION);
 }
 
@@ -81,7 +81,8 @@ TEST(GluImages, Build2DMipmapsMakesTheBoxFilteredChain) {
   Rng rng{6};
   const auto nearest_power = [](int v) {
     int p = 1;
-    while (p * 2 <= v) p *= 2;
+    while (p * 2 <= v)
+      p *= 2;
     return (v & (p >> 1)) != 0 && p > 1 ? p * 2 : p;  // the next bit set rounds up
   };
   EXPECT_EQ(nearest_power(3), 4);
@@ -94,9 +95,9 @@ TEST(GluImages, Build2DMipmapsMakesTheBoxFilteredChain) {
       b = GLubyte(rng.next());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    ASSERT_EQ(gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA, w0, h0, GL_RGBA, GL_UNSIGNED_BYTE,
-                                img.data()),
-              0);
+    ASSERT_EQ(
+        gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA, w0, h0, GL_RGBA, GL_UNSIGNED_BYTE, img.data()),
+        0);
     std::vector<int> level(img.begin(), img.end());
     int w = w0, h = h0;
     for (int k = 0;; ++k) {

@@ -96,8 +96,8 @@ bool passes(CompareFunc f, unsigned a, unsigned b) {
 
 TEST(Stencil, EveryFragmentFollowsTheSpecification) {
   Rng rng{71};
-  const StencilOp ops[] = {StencilOp::keep,   StencilOp::zero,      StencilOp::replace,
-                           StencilOp::incr,   StencilOp::decr,      StencilOp::invert,
+  const StencilOp ops[] = {StencilOp::keep,      StencilOp::zero,     StencilOp::replace,
+                           StencilOp::incr,      StencilOp::decr,     StencilOp::invert,
                            StencilOp::incr_wrap, StencilOp::decr_wrap};
   for (int trial = 0; trial < 150; ++trial) {
     const int threads = 1 + int(rng.below(5));

@@ -8,9 +8,8 @@
 static GLubyte levels[7][SIZE * SIZE * 4];
 
 static void make_levels(void) {
-  static const GLubyte tint[7][3] = {{255, 255, 255}, {255, 80, 80},  {80, 255, 80},
-                                     {80, 80, 255},   {255, 255, 80}, {255, 80, 255},
-                                     {80, 255, 255}};
+  static const GLubyte tint[7][3] = {{255, 255, 255}, {255, 80, 80},  {80, 255, 80}, {80, 80, 255},
+                                     {255, 255, 80},  {255, 80, 255}, {80, 255, 255}};
   int level, size, i, j;
   for (level = 0, size = SIZE; size >= 1; ++level, size /= 2) {
     for (j = 0; j < size; ++j) {

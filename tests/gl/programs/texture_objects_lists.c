@@ -8,8 +8,8 @@ static GLuint names[6], cube;
 static int frame;
 
 static void make_textures(void) {
-  static const GLenum kFormats[6] = {GL_RGB,   GL_LUMINANCE, GL_INTENSITY,
-                                     GL_LUMINANCE_ALPHA, GL_ALPHA, GL_RGBA};
+  static const GLenum kFormats[6] = {GL_RGB,   GL_LUMINANCE, GL_INTENSITY, GL_LUMINANCE_ALPHA,
+                                     GL_ALPHA, GL_RGBA};
   GLubyte img[16 * 16 * 4];
   int k, i, j;
   glGenTextures(6, names);
@@ -46,7 +46,8 @@ static void face(int k, const float* n, const float* u, const float* v) {
 }
 
 static void make_cube(void) {
-  static const float n[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  static const float n[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
   static const float u[6][3] = {{0, 0, -1}, {0, 0, 1}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {-1, 0, 0}};
   static const float v[6][3] = {{0, 1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}, {0, 1, 0}, {0, 1, 0}};
   int k;
