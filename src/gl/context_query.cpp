@@ -513,6 +513,11 @@ void Context::PushAttrib(GLbitfield mask) {
     return s.set_error(GL_STACK_OVERFLOW);
   }
   s.attrib_stack.push_back({mask, std::make_unique<Server>(s.server)});
+  if (mask & GL_TEXTURE_BIT) {
+    TextureBindings& t = s.attrib_stack.back().saved->textures;
+    t.pushed_parameters[0] = texture_parameters(bound_texture(s, GL_TEXTURE_1D));
+    t.pushed_parameters[1] = texture_parameters(bound_texture(s, GL_TEXTURE_2D));
+  }
 }
 
 namespace {
@@ -687,6 +692,12 @@ void Context::PopAttrib() {
   AttribEntry entry = std::move(s.attrib_stack.back());
   s.attrib_stack.pop_back();
   restore_groups(entry.mask, *entry.saved, s.server);
+  if (entry.mask & GL_TEXTURE_BIT) {
+    // The parameters go back to the textures bound again (a deleted one is the default).
+    const TextureBindings& t = entry.saved->textures;
+    set_texture_parameters(bound_texture(s, GL_TEXTURE_1D), t.pushed_parameters[0]);
+    set_texture_parameters(bound_texture(s, GL_TEXTURE_2D), t.pushed_parameters[1]);
+  }
 }
 
 void Context::PushClientAttrib(GLbitfield mask) {

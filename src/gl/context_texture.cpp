@@ -327,6 +327,30 @@ TextureObject& bound_texture(Context::State& s, GLenum target) {
   return s.textures[name];
 }
 
+TextureParameters texture_parameters(const TextureObject& o) {
+  const Texture& t = *o.texture;
+  return {o.min_filter, o.mag_filter, o.wrap_s,  o.wrap_t,     t.border_color,
+          o.priority,   t.min_lod,    t.max_lod, t.base_level, t.max_level};
+}
+
+void set_texture_parameters(TextureObject& o, const TextureParameters& p) {
+  o.min_filter = p.min_filter;
+  o.mag_filter = p.mag_filter;
+  o.wrap_s = p.wrap_s;
+  o.wrap_t = p.wrap_t;
+  o.priority = p.priority;
+  Texture& t = writable(o);
+  t.min_filter = *filter_from(p.min_filter, true);
+  t.mag_filter = *filter_from(p.mag_filter, false);
+  t.wrap_s = *wrap_from(p.wrap_s);
+  t.wrap_t = *wrap_from(p.wrap_t);
+  t.border_color = p.border_color;
+  t.min_lod = p.min_lod;
+  t.max_lod = p.max_lod;
+  t.base_level = p.base_level;
+  t.max_level = p.max_level;
+}
+
 void prepare_texturing(Context::State& s) {
   render3d::TextureUnitState& tu = s.server.rs.texture;
   tu.texture.reset();

@@ -43,8 +43,21 @@ struct RasterPosition {
 
 // Texturing state glPushAttrib(GL_TEXTURE_BIT) saves beside rs.texture (environment and
 // texture generation): the bound texture names.
+// A texture object's parameters (not its images), which glPushAttrib(GL_TEXTURE_BIT)
+// saves for the textures bound when it is called.
+struct TextureParameters {
+  GLenum min_filter = GL_NEAREST_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
+  GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT;
+  RgbaF border_color{0, 0, 0, 0};
+  GLfloat priority = 1;
+  float min_lod = -1000, max_lod = 1000;
+  int base_level = 0, max_level = 1000;
+};
+
 struct TextureBindings {
   GLuint bound_1d = 0, bound_2d = 0;
+  // Filled by glPushAttrib(GL_TEXTURE_BIT): the parameters of the two bound textures.
+  std::array<TextureParameters, 2> pushed_parameters{};
   std::array<GLenum, 4> gen_mode{GL_EYE_LINEAR, GL_EYE_LINEAR, GL_EYE_LINEAR, GL_EYE_LINEAR};
   GLenum env_mode = GL_MODULATE;
 };
@@ -251,6 +264,9 @@ void light_immediate_vertices(Context::State& s);
 
 // The texture bound to GL_TEXTURE_1D or GL_TEXTURE_2D (the default one for name 0).
 TextureObject& bound_texture(Context::State& s, GLenum target);
+// A texture object's parameters, and setting them back (for the attribute stack).
+TextureParameters texture_parameters(const TextureObject& o);
+void set_texture_parameters(TextureObject& o, const TextureParameters& p);
 // Sets the pipeline's texturing for a draw from the enabled target, its texture when
 // complete, the texture matrix and the generation flags; `release_texturing` drops the
 // draw's reference afterwards, so that a later change of the texture copies nothing.

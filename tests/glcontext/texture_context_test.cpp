@@ -262,6 +262,17 @@ TEST(GlTextures, AttributeStackRestoresBindingsAndEnvironment) {
   c->GetTexEnv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &mode);
   EXPECT_EQ(GLenum(mode), GLenum(GL_REPLACE));
   EXPECT_TRUE(c->IsEnabled(GL_TEXTURE_2D));
+  // The bound textures' parameters are part of the group too.
+  c->TexParameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLfloat(GL_LINEAR));
+  c->PushAttrib(GL_TEXTURE_BIT);
+  c->TexParameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLfloat(GL_NEAREST));
+  c->TexParameter(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLfloat(GL_CLAMP));
+  c->PopAttrib();
+  GLfloat v = 0;
+  c->GetTexParameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &v);
+  EXPECT_EQ(GLenum(v), GLenum(GL_LINEAR));
+  c->GetTexParameter(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, &v);
+  EXPECT_EQ(GLenum(v), GLenum(GL_REPEAT));
 }
 
 // A texture changed after a draw is queued draws that draw with the old texels: the
