@@ -697,6 +697,7 @@ TEST(GlFeedback, NothingIsDrawnOutsideRenderMode) {
     c->Rect(0, 0, 32, 32);
     c->RasterPos(4, 4, 0, 1);
     const GLubyte bits[2] = {0xFF, 0xFF};
+    c->PixelStore(GL_UNPACK_ALIGNMENT, 1);  // rows of one byte
     c->Bitmap(8, 2, 0, 0, 0, 0, bits);
     c->RenderMode(GL_RENDER);
   }

@@ -37,6 +37,7 @@ static void primitives(void) {
   glColor3f(0.75f, 0.75f, 0.25f);
   glTexCoord2f(0.5f, 0.5f);
   glRasterPos3f(-1.0f, -0.5f, 1.0f);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1); /* the glyph's rows are one byte each */
   glBitmap(2, 2, 0.0f, 0.0f, 3.0f, 0.0f, glyph);
   glPassThrough(8.0f);
 }

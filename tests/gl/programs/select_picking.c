@@ -50,6 +50,7 @@ static void scene(void) {
   glLoadName(6); /* a raster position and its bitmap */
   glColor3f(1.0f, 1.0f, 1.0f);
   glRasterPos3f(128.0f, 230.0f, 6.0f);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1); /* the glyph's rows are one byte each */
   glBitmap(8, 8, 4.0f, 4.0f, 0.0f, 0.0f, glyph);
 }
 
