@@ -59,7 +59,8 @@ bool texture_complete(const Texture& t) {
 }
 
 RgbaF widen_texel(TextureBase base, Rgba8 texel) {
-  return widen_border(base, to_float(texel));  // the clamp of a border colour changes nothing
+  const detail::Texel4 c = detail::widen(base, texel);
+  return {c.r, c.g, c.b, c.a};
 }
 
 RgbaF widen_border(TextureBase base, RgbaF b) {

@@ -12,11 +12,14 @@
 
 namespace rastrum::render3d::detail {
 
-// k / 255 for every byte, so that texels widen without a division each.
+// A texel byte k as a value in [0, 1]: k times the float nearest 1 / 255 (within an ulp
+// of k / 255, and what eight lanes compute with one multiply, where a division would cost
+// a third of a textured span's time).
+inline constexpr float kByteScale = 1.0f / 255.0f;
 inline constexpr std::array<float, 256> kUnitOfByte = [] {
   std::array<float, 256> t{};
   for (int k = 0; k < 256; ++k)
-    t[std::size_t(k)] = float(k) / 255.0f;
+    t[std::size_t(k)] = float(k) * kByteScale;
   return t;
 }();
 

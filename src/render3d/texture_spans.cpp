@@ -98,16 +98,16 @@ struct Color8 {
   V8f r, g, b, a;
 };
 
-// Eight texels widened: each byte divided by 255 (the table's exact values).
+// Eight texels widened as kUnitOfByte widens them: each byte times kByteScale.
 [[gnu::target("avx2")]] inline Color8 fetch8(const Rgba8* texels, V8i index, bool has_alpha) {
   const V8i w = _mm256_i32gather_epi32(reinterpret_cast<const int*>(texels), index, 4);
   const V8i byte = _mm256_set1_epi32(0xFF);
-  const V8f k = _mm256_set1_ps(255.0f);
+  const V8f k = _mm256_set1_ps(kByteScale);
   Color8 c;
-  c.r = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_and_si256(w, byte)), k);
-  c.g = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(w, 8), byte)), k);
-  c.b = _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(w, 16), byte)), k);
-  c.a = has_alpha ? _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(w, 24)), k)
+  c.r = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(w, byte)), k);
+  c.g = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(w, 8), byte)), k);
+  c.b = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(w, 16), byte)), k);
+  c.a = has_alpha ? _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(w, 24)), k)
                   : _mm256_set1_ps(1.0f);
   return c;
 }
@@ -125,9 +125,9 @@ struct Color8 {
                        _mm256_set1_ps(p[2] * fy));
 }
 
-// unorm8: clamp to [0, 1], v * 255 + 0.5 truncated.
+// unorm8 of a value already in [0, 1] (clamping again changes nothing): v * 255 + 0.5
+// truncated.
 [[gnu::target("avx2")]] inline V8i unorm8x8(V8f v) {
-  v = clamp8(v, _mm256_setzero_ps(), _mm256_set1_ps(1.0f));
   return _mm256_cvttps_epi32(
       _mm256_add_ps(_mm256_mul_ps(v, _mm256_set1_ps(255.0f)), _mm256_set1_ps(0.5f)));
 }
@@ -171,14 +171,16 @@ struct Color8 {
 
 }  // namespace
 
-[[gnu::target("avx2")]] std::uint64_t textured_span_avx2(const FragmentState& s,
-                                                         const TriangleRecord& t,
-                                                         const float* planes, std::int64_t j,
-                                                         std::int64_t i0, std::int64_t i1) {
+namespace {
+
+// The span for one filter, texel base and environment (constants, so the loop has no
+// branches on them).
+template <bool linear, bool rgba, bool replace>
+[[gnu::target("avx2")]] std::uint64_t textured_span(const FragmentState& s, const TriangleRecord& t,
+                                                    const float* planes, std::int64_t j,
+                                                    std::int64_t i0, std::int64_t i1) {
   const Texture& tex = s.sampler.texture();
   const TextureLevel& level = tex.levels[std::size_t(tex.base_level)];
-  const bool rgba = level.base == TextureBase::rgba;
-  const bool linear = tex.mag_filter == TextureFilter::linear;
   const int w = level.width, h = level.height;
   const std::size_t width = std::size_t(s.target->width());
   auto* words =
@@ -194,6 +196,19 @@ struct Color8 {
   const V8f flat_r = _mm256_set1_ps(t.flat.r / 255.0f), flat_g = _mm256_set1_ps(t.flat.g / 255.0f),
             flat_b = _mm256_set1_ps(t.flat.b / 255.0f), flat_a = _mm256_set1_ps(t.flat.a / 255.0f);
   const V8i row_w = _mm256_set1_epi32(w);
+  // A colour that does not vary over the span (flat, or smooth without perspective with
+  // level planes, as under a constant glColor) is taken and clamped once: p0 + 0 fx + 0 fy
+  // is p0 up to the sign of a zero.
+  const bool level_planes = smooth && !persp && cp[1] == 0 && cp[2] == 0 && cp[4] == 0 &&
+                            cp[5] == 0 && cp[7] == 0 && cp[8] == 0 && cp[10] == 0 && cp[11] == 0;
+  const bool varying = smooth && !level_planes;
+  Color8 fixed{flat_r, flat_g, flat_b, flat_a};
+  if (level_planes) {
+    fixed = {_mm256_set1_ps(cp[0]), _mm256_set1_ps(cp[3]), _mm256_set1_ps(cp[6]),
+             _mm256_set1_ps(cp[9])};
+  }
+  fixed = {clamp8(fixed.r, zero, one), clamp8(fixed.g, zero, one), clamp8(fixed.b, zero, one),
+           clamp8(fixed.a, zero, one)};
   std::uint64_t written = 0;
   for (std::int64_t i = i0; i <= i1; i += 8) {
     const int count = int(std::min<std::int64_t>(8, i1 - i + 1));
@@ -203,14 +218,16 @@ struct Color8 {
         _mm256_add_ps(_mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(int(i)), lane_i)),
                       _mm256_set1_ps(0.5f)),
         _mm256_set1_ps(t.ox));
-    Color8 f{flat_r, flat_g, flat_b, flat_a};
-    if (smooth) {
+    Color8 f = fixed;
+    if (varying) {
+      // The general path adds 0 to each (its secondary colour, absent here): that changes
+      // only the sign of a zero, which the clamp below and the bytes do not see.
       V8f scale = one;
       if (persp) scale = _mm256_div_ps(one, plane8(planes, fx, fy));
-      f.r = _mm256_add_ps(_mm256_mul_ps(plane8(cp, fx, fy), scale), zero);
-      f.g = _mm256_add_ps(_mm256_mul_ps(plane8(cp + 3, fx, fy), scale), zero);
-      f.b = _mm256_add_ps(_mm256_mul_ps(plane8(cp + 6, fx, fy), scale), zero);
-      f.a = _mm256_add_ps(_mm256_mul_ps(plane8(cp + 9, fx, fy), scale), zero);
+      f.r = _mm256_mul_ps(plane8(cp, fx, fy), scale);
+      f.g = _mm256_mul_ps(plane8(cp + 3, fx, fy), scale);
+      f.b = _mm256_mul_ps(plane8(cp + 6, fx, fy), scale);
+      f.a = _mm256_mul_ps(plane8(cp + 9, fx, fy), scale);
     }
     const V8f q = plane8(tp + 9, fx, fy);
     const V8f u = _mm256_div_ps(plane8(tp, fx, fy), q);
@@ -230,18 +247,20 @@ struct Color8 {
       texel =
           fetch8(level.texels.data(), _mm256_add_epi32(_mm256_mullo_epi32(yi, row_w), xi), rgba);
     }
-    // The environment on the clamped fragment colour, then its clamp.
-    f = {clamp8(f.r, zero, one), clamp8(f.g, zero, one), clamp8(f.b, zero, one),
-         clamp8(f.a, zero, one)};
+    // The environment on the clamped fragment colour.
+    if (varying) {
+      f = {clamp8(f.r, zero, one), clamp8(f.g, zero, one), clamp8(f.b, zero, one),
+           clamp8(f.a, zero, one)};
+    }
     Color8 out;
-    if (s.env_mode == TextureEnvMode::replace) {
+    if (replace) {
       out = {texel.r, texel.g, texel.b, rgba ? texel.a : f.a};
     } else {
       out = {_mm256_mul_ps(f.r, texel.r), _mm256_mul_ps(f.g, texel.g), _mm256_mul_ps(f.b, texel.b),
              rgba ? _mm256_mul_ps(f.a, texel.a) : f.a};
     }
-    out = {clamp8(out.r, zero, one), clamp8(out.g, zero, one), clamp8(out.b, zero, one),
-           clamp8(out.a, zero, one)};
+    // The general path clamps `out` to [0, 1] again; products and blends of values in [0, 1]
+    // leave it by an ulp at most, which the conversion to bytes below rounds away alike.
     // Coverage 1 and no alpha test: alpha is clamped and kept.
     V8i keep = active;
     if (s.depth_test) {
@@ -264,6 +283,37 @@ struct Color8 {
         unsigned(__builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(keep)))));
   }
   return written;
+}
+
+}  // namespace
+
+[[gnu::target("avx2")]] std::uint64_t textured_span_avx2(const FragmentState& s,
+                                                         const TriangleRecord& t,
+                                                         const float* planes, std::int64_t j,
+                                                         std::int64_t i0, std::int64_t i1) {
+  const Texture& tex = s.sampler.texture();
+  const bool linear = tex.mag_filter == TextureFilter::linear;
+  const bool rgba = tex.levels[std::size_t(tex.base_level)].base == TextureBase::rgba;
+  const bool replace = s.env_mode == TextureEnvMode::replace;
+  const int key = (linear ? 4 : 0) | (rgba ? 2 : 0) | (replace ? 1 : 0);
+  switch (key) {
+    case 0:
+      return textured_span<false, false, false>(s, t, planes, j, i0, i1);
+    case 1:
+      return textured_span<false, false, true>(s, t, planes, j, i0, i1);
+    case 2:
+      return textured_span<false, true, false>(s, t, planes, j, i0, i1);
+    case 3:
+      return textured_span<false, true, true>(s, t, planes, j, i0, i1);
+    case 4:
+      return textured_span<true, false, false>(s, t, planes, j, i0, i1);
+    case 5:
+      return textured_span<true, false, true>(s, t, planes, j, i0, i1);
+    case 6:
+      return textured_span<true, true, false>(s, t, planes, j, i0, i1);
+    default:
+      return textured_span<true, true, true>(s, t, planes, j, i0, i1);
+  }
 }
 
 bool textured_span_kernel_available() {

@@ -461,7 +461,7 @@ TEST(TexturedRaster, PerspectiveTextureCoordinatesAreExact) {
 TEST(TexturedRaster, TheSpanKernelEqualsTheGeneralPath) {
   Rng rng{18};
   const TextureWrap wraps[] = {TextureWrap::repeat, TextureWrap::clamp_to_edge};
-  for (int trial = 0; trial < 120; ++trial) {
+  for (int trial = 0; trial < 240; ++trial) {
     auto texture = std::make_shared<Texture>();
     const int w = 1 << rng.below(6), h = 1 << rng.below(6);
     texture->levels.push_back(
@@ -481,12 +481,20 @@ TEST(TexturedRaster, TheSpanKernelEqualsTheGeneralPath) {
     s.depth_func = CompareFunc(rng.below(8));
     s.depth_mask = rng.below(4) != 0;
     const int tris = 1 + int(rng.below(6));
+    // A third of the scenes have one colour everywhere: level colour planes.
+    const bool one_color = rng.below(3) == 0;
+    const float fixed[4] = {float(rng.unit()), float(rng.unit()), float(rng.unit()),
+                            float(rng.uniform(-0.2, 1.2))};
     std::vector<float> pos, col, tex;
     for (int k = 0; k < 3 * tris; ++k) {
       pos.insert(pos.end(), {float(rng.uniform(-1.5, 1.5)), float(rng.uniform(-1.5, 1.5)),
                              float(rng.uniform(-8, -1.2))});
-      col.insert(col.end(), {float(rng.unit()), float(rng.unit()), float(rng.unit()),
-                             float(rng.uniform(-0.2, 1.2))});
+      if (one_color) {
+        col.insert(col.end(), fixed, fixed + 4);
+      } else {
+        col.insert(col.end(), {float(rng.unit()), float(rng.unit()), float(rng.unit()),
+                               float(rng.uniform(-0.2, 1.2))});
+      }
       tex.insert(tex.end(), {float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 0,
                              float(rng.uniform(0.5, 2))});
     }
