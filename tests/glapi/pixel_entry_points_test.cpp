@@ -63,7 +63,7 @@ TEST_F(PixelEntryPoints, EveryWindowPosVariantSetsTheRasterPosition) {
 TEST_F(PixelEntryPoints, IntegerPixelMapsScaleColourMapsOnly) {
   const GLuint ui[2] = {0, 4294967295u};
   glPixelMapuiv(GL_PIXEL_MAP_R_TO_R, 2, ui);
-  float back[2];
+  float back[4];  // room for the largest map read back below (3 entries)
   glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, back);
   EXPECT_EQ(back[0], 0);
   EXPECT_EQ(back[1], 1);
@@ -86,7 +86,8 @@ TEST_F(PixelEntryPoints, IntegerPixelMapsScaleColourMapsOnly) {
   glPixelTransferi(GL_INDEX_SHIFT, -3);
   glGetIntegerv(GL_INDEX_SHIFT, &size);
   EXPECT_EQ(size, -3);
-  glPixelMapuiv(GL_PIXEL_MAP_I_TO_R, 3, ui);
+  const GLuint three[3] = {0, 1, 2};  // an index map's size must be a power of two
+  glPixelMapuiv(GL_PIXEL_MAP_I_TO_R, 3, three);
   EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
 }
 
