@@ -39,6 +39,10 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 find_path(GMP_INCLUDE_DIR gmp.h REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp libwebpmux libwebpdemux)
+find_library(GIF_LIBRARY gif REQUIRED)
+find_path(GIF_INCLUDE_DIR gif_lib.h REQUIRED)
 
 # Module libraries, in dependency order (docs/architecture.md draws the same graph).
 add_subdirectory(src/core)
@@ -47,6 +51,7 @@ add_subdirectory(src/raster)
 add_subdirectory(src/geometry)
 add_subdirectory(src/fractal)
 add_subdirectory(src/render3d)
+add_subdirectory(src/anim)
 add_subdirectory(src/gl)
 add_subdirectory(src/color)
 add_subdirectory(src/halftone)
@@ -63,7 +68,8 @@ add_library(rastrum INTERFACE)
 add_library(rastrum::rastrum ALIAS rastrum)
 target_link_libraries(rastrum INTERFACE rastrum_core rastrum_io rastrum_raster rastrum_geometry
                                         rastrum_color rastrum_halftone rastrum_plot
-                                        rastrum_fractal rastrum_render3d rastrum_scene)
+                                        rastrum_fractal rastrum_render3d rastrum_anim
+                                        rastrum_scene)
 set_target_properties(rastrum PROPERTIES EXPORT_NAME rastrum)
 
 add_subdirectory(apps/rastrum)

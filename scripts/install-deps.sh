@@ -18,6 +18,8 @@ packages=(
   imagemagick
   # 3D: OBJ meshes (library); glm and Mesa's OSMesa are test and benchmark oracles only
   libtinyobjloader-dev libglm-dev libosmesa6-dev
+  # animation: glTF 2.0 import (tinygltf), animated WebP (libwebp) and GIF (giflib) output
+  libtinygltf-dev libwebp-dev libgif-dev
   # GLUT's fonts, rendered at build time: FreeType, Liberation (Times, Helvetica, fixed)
   # and the Hershey stroke fonts; Mesa's GLU for GLUT's reference build over OSMesa
   libfreetype-dev fonts-liberation hershey-fonts-data libglu1-mesa-dev

@@ -1,0 +1,2 @@
+rastrum_module(anim SOURCES quaternion.cpp keyframes.cpp
+  DEPS rastrum_core rastrum_render3d)
