@@ -626,9 +626,11 @@ constexpr Name<PolygonClipAlgorithm> kPolygonClippers[] = {
     {"weiler-atherton", PolygonClipAlgorithm::weiler_atherton}};
 const Keys kPolygonClipperNames = {"sutherland-hodgman", "weiler-atherton"};
 
-Result<std::vector<Shape>> parse_shape_list(const json& v, std::string_view path, int depth);
+Result<std::vector<Shape>> parse_shape_list(const json& v, std::string_view path, int depth,
+                                             std::string_view folder);
 
-Result<Shape> parse_clip(const json& v, std::string_view path, int depth) {
+Result<Shape> parse_clip(const json& v, std::string_view path, int depth,
+                                             std::string_view folder) {
   if (auto s = check_keys(
           v, path, {"type", "window", "line_algorithm", "polygon_algorithm", "shapes"}, "a clip");
       !s)
@@ -654,7 +656,7 @@ Result<Shape> parse_clip(const json& v, std::string_view path, int depth) {
   }
   auto shapes = require(v, path, "shapes");
   if (!shapes) return shapes.error();
-  auto list = parse_shape_list(**shapes, join(path, "shapes"), depth + 1);
+  auto list = parse_shape_list(**shapes, join(path, "shapes"), depth + 1, folder);
   if (!list) return list.error();
   clip.shapes = std::move(*list);
   return Shape{std::move(clip)};
@@ -787,7 +789,8 @@ Result<Mat3> parse_transform_op(const json& v, std::string_view path) {
   return fail(path, message);
 }
 
-Result<Shape> parse_group(const json& v, std::string_view path, int depth) {
+Result<Shape> parse_group(const json& v, std::string_view path, int depth,
+                                             std::string_view folder) {
   if (auto s = check_keys(v, path, {"type", "transform", "shapes"}, "a group"); !s)
     return s.error();
   GroupShape group;
@@ -802,7 +805,7 @@ Result<Shape> parse_group(const json& v, std::string_view path, int depth) {
   }
   auto shapes = require(v, path, "shapes");
   if (!shapes) return shapes.error();
-  auto list = parse_shape_list(**shapes, join(path, "shapes"), depth + 1);
+  auto list = parse_shape_list(**shapes, join(path, "shapes"), depth + 1, folder);
   if (!list) return list.error();
   group.shapes = std::move(*list);
   return Shape{std::move(group)};
@@ -813,7 +816,8 @@ const Keys kShapeTypes = {
     "ifs",  "scene3d",  "clip",    "group"};
 
 // `depth` counts the clips and groups around the shape; bounded, so this recursion is too.
-Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
+Result<Shape> parse_shape(const json& v, std::string_view path, int depth,
+                                             std::string_view folder) {
   if (!v.is_object()) return expected(path, "a shape object with a \"type\"", v);
   auto type = require(v, path, "type");
   if (!type) return type.error();
@@ -829,7 +833,7 @@ Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
   if (name == "chromaticity_diagram") return parse_chromaticity_diagram(v, path);
   if (name == "ifs") return parse_ifs(v, path);
   if (name == "scene3d") {
-    auto shape = parse_scene3d(v, path);
+    auto shape = parse_scene3d(v, path, folder);
     if (!shape) return shape.error();
     return Shape{std::move(*shape)};
   }
@@ -837,7 +841,8 @@ Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
     if (depth >= kMaxNesting)
       return fail(
           path, "clips and groups nest more than " + std::to_string(kMaxNesting) + " levels deep");
-    return name == "clip" ? parse_clip(v, path, depth) : parse_group(v, path, depth);
+    return name == "clip" ? parse_clip(v, path, depth, folder)
+                          : parse_group(v, path, depth, folder);
   }
   std::string message = "unknown shape type " + quote(name);
   if (auto hint =
@@ -849,12 +854,13 @@ Result<Shape> parse_shape(const json& v, std::string_view path, int depth) {
   return fail(type_path, message);
 }
 
-Result<std::vector<Shape>> parse_shape_list(const json& v, std::string_view path, int depth) {
+Result<std::vector<Shape>> parse_shape_list(const json& v, std::string_view path, int depth,
+                                             std::string_view folder) {
   if (!v.is_array()) return expected(path, "an array of shapes", v);
   std::vector<Shape> shapes;
   shapes.reserve(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
-    auto shape = parse_shape(v[i], index(path, i), depth);
+    auto shape = parse_shape(v[i], index(path, i), depth, folder);
     if (!shape) return shape.error();
     shapes.push_back(std::move(*shape));
   }
@@ -885,17 +891,47 @@ Result<Canvas> parse_canvas(const json& v, std::string_view path) {
   return canvas;
 }
 
-Result<Scene> parse_document(const json& root) {
+Result<AnimationSettings> parse_animation_settings(const json& v, std::string_view path) {
+  if (!v.is_object()) return expected(path, "an animation object", v);
+  if (auto s = check_keys(v, path, {"fps", "duration"}, "the animation settings"); !s)
+    return s.error();
+  AnimationSettings settings;
+  if (const json* fps = find(v, "fps")) {
+    auto d = get_finite(*fps, join(path, "fps"));
+    if (!d) return d.error();
+    if (!(*d > 0 && *d <= 1000))
+      return fail(join(path, "fps"), describe(*fps) + " is out of range (0, 1000]");
+    settings.fps = *d;
+  }
+  if (const json* duration = find(v, "duration")) {
+    auto d = get_finite(*duration, join(path, "duration"));
+    if (!d) return d.error();
+    if (!(*d >= 0 && *d <= 1e6))
+      return fail(join(path, "duration"), describe(*duration) + " is out of range [0, 1000000]");
+    settings.duration = *d;
+  }
+  if (settings.duration && *settings.duration * settings.fps > double(kMaxFrames))
+    return fail(path, "duration x fps is more than " + std::to_string(kMaxFrames) + " frames");
+  return settings;
+}
+
+Result<Scene> parse_document(const json& root, std::string_view folder) {
   if (!root.is_object()) return expected("", "a scene object with \"canvas\" and \"shapes\"", root);
-  if (auto s = check_keys(root, "", {"canvas", "shapes"}, "a scene"); !s) return s.error();
+  if (auto s = check_keys(root, "", {"canvas", "animation", "shapes"}, "a scene"); !s)
+    return s.error();
   Scene scene;
   auto canvas_value = require(root, "", "canvas");
   if (!canvas_value) return canvas_value.error();
   auto canvas = parse_canvas(**canvas_value, "canvas");
   if (!canvas) return canvas.error();
   scene.canvas = *canvas;
+  if (const json* animation = find(root, "animation")) {
+    auto settings = parse_animation_settings(*animation, "animation");
+    if (!settings) return settings.error();
+    scene.animation = *settings;
+  }
   if (const json* shapes = find(root, "shapes")) {
-    auto list = parse_shape_list(*shapes, "shapes", 0);
+    auto list = parse_shape_list(*shapes, "shapes", 0, folder);
     if (!list) return list.error();
     scene.shapes = std::move(*list);
   }
@@ -1001,7 +1037,7 @@ Result<Scene> parse_scene(std::string_view text, std::string_view source_name) {
     return make_error(prefix + "invalid JSON: " + e.what());
   }
   if (tracker.duplicate()) return make_error(prefix + tracker.duplicate()->message);
-  auto scene = parse_document(root);
+  auto scene = parse_document(root, source_folder(source_name));
   if (!scene) return make_error(prefix + scene.error().message);
   resolve_obj_paths(scene->shapes, source_name);
   return scene;

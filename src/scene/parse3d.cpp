@@ -396,6 +396,7 @@ Result<MeshSpec> parse_mesh(const json& v, std::string_view path) {
   if (!v.is_object()) return expected(path, "a mesh object with \"shape\" or \"obj\"", v);
   const json* obj = find(v, "obj");
   const json* shape = find(v, "shape");
+  if (!obj && !shape && find(v, "positions")) return parse_data_mesh(v, path);
   if (obj && shape) return fail(path, "a mesh has either \"shape\" or \"obj\", not both");
   if (obj) {
     if (auto s = check_keys(v, path, {"obj", "crease_angle"}, "an OBJ mesh"); !s) return s.error();
@@ -501,7 +502,9 @@ Status parse_node(const json& v, const std::string& path, const MaterialTable& m
                   const Appearance& inherited, Node3d& node, Appearance& appearance) {
   if (!v.is_object()) return expected(path, "a node object", v);
   if (auto s = check_keys(
-          v, path, {"name", "transform", "mesh", "material", "back_material", "color", "children"},
+          v, path,
+          {"name", "transform", "mesh", "material", "back_material", "color", "skin", "gltf",
+           "children"},
           "a node");
       !s)
     return s.error();
@@ -560,7 +563,8 @@ Status parse_node(const json& v, const std::string& path, const MaterialTable& m
 
 // The node tree, depth first with an explicit stack, into `shape.nodes` in pre-order.
 Status parse_nodes(const json& v, std::string_view path, const MaterialTable& materials,
-                   Scene3dShape& shape) {
+                   Scene3dShape& shape, std::vector<PendingNodeKey>& gltf_nodes,
+                   std::vector<PendingNodeKey>& skins, std::uint64_t& triangles) {
   if (!v.is_array()) return expected(path, "an array of nodes", v);
   struct Frame {
     const json* list;
@@ -571,7 +575,6 @@ Status parse_nodes(const json& v, std::string_view path, const MaterialTable& ma
   };
   std::vector<Frame> stack;
   stack.push_back({&v, 0, -1, std::string(path), Appearance{}});
-  std::uint64_t triangles = 0;
   while (!stack.empty()) {
     Frame& frame = stack.back();
     if (frame.next == frame.list->size()) {
@@ -597,6 +600,10 @@ Status parse_nodes(const json& v, std::string_view path, const MaterialTable& ma
                                                  " triangles in all");
     }
     shape.nodes.push_back(std::move(node));
+    if (const json* gltf = find(value, "gltf"))
+      gltf_nodes.push_back({shape.nodes.size() - 1, gltf, join(node_path, "gltf")});
+    if (const json* skin = find(value, "skin"))
+      skins.push_back({shape.nodes.size() - 1, skin, join(node_path, "skin")});
     const json* children = find(value, "children");
     if (children && !children->empty()) {
       if (stack.size() >= std::size_t(kMaxNodeDepth))
@@ -611,11 +618,12 @@ Status parse_nodes(const json& v, std::string_view path, const MaterialTable& ma
 
 }  // namespace
 
-Result<Scene3dShape> parse_scene3d(const json& v, std::string_view path) {
+Result<Scene3dShape> parse_scene3d(const json& v, std::string_view path, std::string_view folder) {
   if (auto s = check_keys(
           v, path,
           {"type", "region", "camera", "background", "depth_test", "shading", "cull", "front_face",
-           "light_model", "specular_model", "lights", "materials", "nodes"},
+           "light_model", "specular_model", "lights", "materials", "nodes", "animations",
+           "skinning"},
           "a scene3d");
       !s)
     return s.error();
@@ -706,7 +714,14 @@ Result<Scene3dShape> parse_scene3d(const json& v, std::string_view path) {
   }
   auto nodes = require(v, path, "nodes");
   if (!nodes) return nodes.error();
-  if (auto s = parse_nodes(**nodes, join(path, "nodes"), materials, shape); !s) return s.error();
+  std::vector<PendingNodeKey> gltf_nodes, skins;
+  std::uint64_t triangles = 0;
+  if (auto s = parse_nodes(**nodes, join(path, "nodes"), materials, shape, gltf_nodes, skins,
+                           triangles);
+      !s)
+    return s.error();
+  if (auto s = parse_animated_parts(v, path, folder, gltf_nodes, skins, triangles, shape); !s)
+    return s.error();
   return shape;
 }
 

@@ -310,8 +310,9 @@ struct Frame {
 
 // Draws `root` and everything nested in it, children in order, depth first. Errors name
 // the nested place below `prefix`, e.g. "shapes[2].shapes[0]: ...".
-// `threads` goes to the 3D renderer.
-Status draw_tree(Image& image, const Shape& root, const std::string& prefix, int threads) {
+// `threads` goes to the 3D renderer; `time` is the scene time of animated shapes.
+Status draw_tree(Image& image, const Shape& root, const std::string& prefix, int threads,
+                 double time) {
   std::vector<Frame> stack;
   stack.push_back({std::span<const Shape>(&root, 1), 0, Context{}});
   while (!stack.empty()) {
@@ -343,7 +344,7 @@ Status draw_tree(Image& image, const Shape& root, const std::string& prefix, int
             return draw_ifs(image, s, context);
           } else if constexpr (std::is_same_v<T, Scene3dShape>) {
             // Like a dither region, groups do not move it; clips narrow it.
-            return draw_scene3d(image, s, area_clip(image, context), threads);
+            return draw_scene3d(image, s, area_clip(image, context), threads, time);
           } else if constexpr (std::is_same_v<T, ClipShape>) {
             Context inner = context;
             inner.line_clipper = s.line_algorithm;
@@ -410,7 +411,41 @@ bool operator==(const GroupShape& a, const GroupShape& b) {
 }
 
 Status draw_shape(Image& image, const Shape& shape) {
-  return draw_tree(image, shape, "", 0);
+  return draw_tree(image, shape, "", 0, 0);
+}
+
+namespace {
+
+double shapes_end(const std::vector<Shape>& shapes) {
+  double end = 0;
+  std::vector<const std::vector<Shape>*> pending = {&shapes};
+  while (!pending.empty()) {
+    const std::vector<Shape>* list = pending.back();
+    pending.pop_back();
+    for (const Shape& shape : *list) {
+      if (const auto* clip = std::get_if<ClipShape>(&shape)) pending.push_back(&clip->shapes);
+      if (const auto* group = std::get_if<GroupShape>(&shape)) pending.push_back(&group->shapes);
+      if (const auto* s3 = std::get_if<Scene3dShape>(&shape)) end = std::max(end, animation_end(*s3));
+    }
+  }
+  return end;
+}
+
+}  // namespace
+
+double scene_duration(const Scene& scene) {
+  if (scene.animation.duration) return *scene.animation.duration;
+  return shapes_end(scene.shapes);
+}
+
+std::int64_t frame_count(const Scene& scene) {
+  const double frames = std::round(scene_duration(scene) * scene.animation.fps);
+  if (!(frames >= 1)) return 1;
+  return frames >= double(kMaxFrames) ? kMaxFrames : std::int64_t(frames);
+}
+
+double frame_time(const Scene& scene, std::int64_t frame) {
+  return double(frame) / scene.animation.fps;
 }
 
 Result<Image> render_scene(const Scene& scene, const RenderOptions& options) {
@@ -419,7 +454,7 @@ Result<Image> render_scene(const Scene& scene, const RenderOptions& options) {
   const std::size_t total = scene.shapes.size();
   for (std::size_t i = 0; i < total; ++i) {
     if (auto status = draw_tree(*image, scene.shapes[i], "shapes[" + std::to_string(i) + "]",
-                                options.threads);
+                                options.threads, options.time);
         !status)
       return status.error();
     if (options.progress) options.progress(i + 1, total);

@@ -63,6 +63,7 @@ Result<render3d::Mesh> build_mesh(const MeshSpec& spec) {
           return render3d::make_torus(m.inner_radius, m.outer_radius, m.sides, m.rings);
         if constexpr (std::is_same_v<T, TeapotMesh>) return render3d::make_teapot(m.size, m.grid);
         if constexpr (std::is_same_v<T, ObjMesh>) return read_obj(m);
+        if constexpr (std::is_same_v<T, DataMesh>) return *m.mesh;
       },
       spec);
 }
@@ -71,6 +72,8 @@ Result<render3d::Mesh> build_mesh(const MeshSpec& spec) {
 class MeshCache {
  public:
   Result<const render3d::Mesh*> get(const MeshSpec& spec) {
+    // Arrays are already a mesh (checked when read): used where they are, never copied.
+    if (const auto* data = std::get_if<DataMesh>(&spec)) return data->mesh.get();
     for (const auto& entry : entries_)
       if (entry.first == spec) return entry.second.get();
     auto mesh = build_mesh(spec);
@@ -122,8 +125,8 @@ render3d::LightingState lighting_state(const Scene3dShape& shape, const Mat4& vi
   return state;
 }
 
-Status draw_scene3d(Image& image, const Scene3dShape& shape, const PixelRect& allowed,
-                    int threads) {
+Status draw_scene3d(Image& image, const Scene3dShape& shape, const PixelRect& allowed, int threads,
+                    double time) {
   const std::int64_t x0 = shape.whole_canvas ? 0 : shape.xmin;
   const std::int64_t y0 = shape.whole_canvas ? 0 : shape.ymin;
   const std::int64_t x1 = shape.whole_canvas ? image.width() : shape.xmax;
@@ -159,8 +162,9 @@ Status draw_scene3d(Image& image, const Scene3dShape& shape, const PixelRect& al
   state.cull_faces = shape.cull_faces;
   state.front_face = shape.front_face;
 
-  const std::vector<Mat4> world = world_transforms(shape);
+  const std::vector<Mat4> world = world_transforms(shape, time);
   MeshCache meshes;
+  render3d::Mesh skinned;  // the deformed copy of a skinned node's mesh
   render3d::Renderer renderer(threads);
   std::uint64_t triangles = 0;
   for (std::size_t k = 0; k < shape.nodes.size(); ++k) {
@@ -177,7 +181,25 @@ Status draw_scene3d(Image& image, const Scene3dShape& shape, const PixelRect& al
     state.light.front = node.front;
     state.light.back = node.back;
     state.current_color = to_float(node.color);
-    const render3d::Mesh& m = **mesh;
+    const render3d::Mesh* drawn = *mesh;
+    if (node.skin >= 0) {
+      // As in glTF, a skinned mesh follows its joints alone: the node's own matrix is not used.
+      const Skin3d& skin = shape.skins[std::size_t(node.skin)];
+      std::vector<Mat4> joint_matrices;
+      joint_matrices.reserve(skin.joints.size());
+      for (std::size_t j = 0; j < skin.joints.size(); ++j)
+        joint_matrices.push_back(world[std::size_t(skin.joints[j])] * skin.inverse_bind[j]);
+      const auto& data = std::get<DataMesh>(*node.mesh);
+      anim::SkinOptions options;
+      options.method = shape.skinning;
+      options.threads = threads;
+      if (Status s = anim::skin_mesh(*data.mesh, *data.weights, joint_matrices, skinned, options);
+          !s)
+        return make_error(node.place + ".mesh: " + s.message());
+      drawn = &skinned;
+      state.modelview = *view;
+    }
+    const render3d::Mesh& m = *drawn;
     render3d::VertexArrays arrays;
     arrays.count = m.vertex_count();
     arrays.positions = {m.positions.data(), 3, 0};

@@ -15,7 +15,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <iterator>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -882,6 +884,106 @@ void panel_3d(std::vector<Shape>& shapes, const PixelRect& area) {
   shapes.emplace_back(std::move(s));
 }
 
+// --- Animation: a filmstrip of a skinned arm bending at the elbow ----------------------
+
+// A tube along +y, radius r and length 2 * half, skinned to two joints: "upper" at the
+// origin and "lower" at y = half; the weights cross over smoothly near the elbow.
+DataMesh skinned_tube(double r, double half, int sides, int rings) {
+  auto mesh = std::make_shared<render3d::Mesh>();
+  auto weights = std::make_shared<anim::SkinWeights>();
+  for (int k = 0; k <= rings; ++k) {
+    const double y = 2 * half * k / rings;
+    const double u = std::clamp((y - 0.75 * half) / (0.5 * half), 0.0, 1.0);
+    const float lower = float(u * u * (3 - 2 * u));
+    for (int a = 0; a < sides; ++a) {
+      const double angle = 2 * std::numbers::pi * a / sides;
+      const double x = std::cos(angle), z = std::sin(angle);
+      mesh->positions.insert(mesh->positions.end(), {float(r * x), float(y), float(r * z)});
+      mesh->normals.insert(mesh->normals.end(), {float(x), 0.0f, float(z)});
+      weights->joints.push_back({0, 1, 0, 0});
+      weights->weights.push_back({1 - lower, lower, 0, 0});
+    }
+  }
+  for (int k = 0; k < rings; ++k)
+    for (int a = 0; a < sides; ++a) {
+      const auto v = [&](int ring, int side) { return std::uint32_t(ring * sides + side % sides); };
+      mesh->indices.insert(mesh->indices.end(), {v(k, a), v(k + 1, a + 1), v(k + 1, a)});
+      mesh->indices.insert(mesh->indices.end(), {v(k, a), v(k, a + 1), v(k + 1, a + 1)});
+    }
+  return {mesh, weights};
+}
+
+anim::Track turn_about_z(int node, std::initializer_list<std::pair<double, double>> keys) {
+  anim::Track track;
+  track.node = node;
+  track.path = anim::TrackPath::rotation;
+  track.interpolation = anim::Interpolation::cubic;
+  for (auto [time, degrees] : keys) {
+    const anim::Quat q = anim::from_axis_angle(degrees, {0, 0, 1});
+    anim::Key key;
+    key.time = time;
+    key.value = {q.x, q.y, q.z, q.w};
+    track.keys.push_back(key);
+  }
+  anim::set_catmull_rom_tangents(track);
+  return track;
+}
+
+void panel_animation(std::vector<Shape>& shapes, const PixelRect& area) {
+  add_card(shapes, area);
+  constexpr int kFrames = 7, kInset = 14, kHole = 8, kHoleGap = 10;
+  const Rgba8 film{8, 9, 14, 255}, hole{44, 52, 84, 255};
+  const double x0 = double(area.xmin) + kInset, x1 = double(area.xmax + 1) - kInset;
+  const double y0 = double(area.ymin) + kInset, y1 = double(area.ymax + 1) - kInset;
+  add_rect(shapes, x0, y0, x1, y1, film);
+  // Sprocket holes along both edges of the film.
+  for (double x = x0 + 6; x + kHole < x1 - 4; x += kHole + kHoleGap) {
+    add_polygon(shapes, rounded_rect(x, y0 + 5, x + kHole, y0 + 5 + kHole, 2), hole);
+    add_polygon(shapes, rounded_rect(x, y1 - 5 - kHole, x + kHole, y1 - 5, 2), hole);
+  }
+  const double band = 5 + kHole + 5;
+  const double cell_gap = 6;
+  const double cell_w = (x1 - x0 - 2 * cell_gap - (kFrames - 1) * cell_gap) / kFrames;
+  const DataMesh tube = skinned_tube(0.32, 1.1, 28, 28);
+  for (int f = 0; f < kFrames; ++f) {
+    const double cx0 = x0 + cell_gap + f * (cell_w + cell_gap);
+    Scene3dShape s = scene3d_cell(cx0, y0 + band, cx0 + cell_w, y1 - band);
+    s.shading = render3d::ShadeModel::phong;
+    s.skinning = anim::SkinningMethod::dual_quaternion;
+    s.camera.fovy_deg = 30;
+    s.camera.eye = {0.4, 1.6, 7.2};
+    s.camera.center = {0.6, 1.3, 0};
+    Node3d shoulder;  // node 0: the upper joint, slightly raised
+    shoulder.name = "upper";
+    shoulder.transform = render3d::gl_translate(-0.2, 0.2, 0) * *render3d::gl_rotate(-28, 0, 0, 1);
+    Node3d elbow;  // node 1: the lower joint, at the end of the upper bone
+    elbow.name = "lower";
+    elbow.parent = 0;
+    elbow.transform = render3d::gl_translate(0, 1.1, 0);
+    s.nodes.push_back(std::move(shoulder));
+    s.nodes.push_back(std::move(elbow));
+    Node3d arm = mesh_node(
+        tube, Mat4::identity(),
+        material({0.12f, 0.18f, 0.25f, 1}, {0.30f, 0.72f, 0.86f, 1}, {0.9f, 0.9f, 0.9f, 1}, 50));
+    arm.skin = 0;
+    s.nodes.push_back(std::move(arm));
+    Skin3d skin;
+    skin.joints = {0, 1};
+    for (const Mat4& world : world_transforms(s))
+      if (skin.inverse_bind.size() < 2) skin.inverse_bind.push_back(*render3d::inverse(world));
+    s.skins.push_back(std::move(skin));
+    // One second of motion; each frame of the strip shows it a sixth of a second later,
+    // by starting its copy of the clip that much earlier.
+    anim::Clip clip;
+    clip.duration = 1;
+    clip.start = -double(f) / (kFrames - 1);
+    clip.tracks.push_back(turn_about_z(1, {{0, 0}, {0.5, 70}, {1, 115}}));
+    clip.tracks.push_back(turn_about_z(0, {{0, 0}, {0.5, 18}, {1, 8}}));
+    s.clips.push_back(std::move(clip));
+    shapes.emplace_back(std::move(s));
+  }
+}
+
 constexpr int kMargin = 24;
 constexpr int kGap = 20;
 constexpr int kTopHeight = 360;
@@ -906,8 +1008,11 @@ constexpr int kRow7Top = kRow6Bottom - kGap - 1;
 constexpr int kRow7Bottom = kRow7Top - k3dHeight + 1;
 constexpr int kGlHeight = 300;
 constexpr int kRow8Top = kRow7Bottom - kGap - 1;
-constexpr int kRow8Bottom = kMargin;
-static_assert(kRow8Top - kRow8Bottom + 1 == kGlHeight);
+constexpr int kRow8Bottom = kRow8Top - kGlHeight + 1;
+constexpr int kAnimHeight = 200;
+constexpr int kRow9Top = kRow8Bottom - kGap - 1;
+constexpr int kRow9Bottom = kMargin;
+static_assert(kRow9Top - kRow9Bottom + 1 == kAnimHeight);
 constexpr int kCol1 = kMargin, kCol2 = kMargin + 320 + kGap, kCol3 = kCol2 + 300 + kGap;
 
 const ShowcasePanel kPanels[] = {
@@ -951,6 +1056,10 @@ const ShowcasePanel kPanels[] = {
      "mixing in linear light and in code values",
      {kCol2, kRow5Bottom, kShowcaseWidth - kMargin - 1, kRow5Top},
      panel_color_models},
+    {"animation: a filmstrip of an arm skinned to two joints (dual quaternions), bending at "
+     "the elbow along cubic keyframes, a sixth of a second a frame",
+     {kMargin, kRow9Bottom, kShowcaseWidth - kMargin - 1, kRow9Top},
+     panel_animation},
     {"OpenGL 1.x: a robot arm on the matrix stack in linear fog; antialiased lines and smooth "
      "points blended over a stippled polygon; a lit torus with polygon-offset outlines; a "
      "sphere-mapped torus over a mipmapped floor that mirrors it through the stencil",

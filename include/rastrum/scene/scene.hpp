@@ -28,7 +28,9 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -180,8 +182,17 @@ struct GroupShape {
   friend bool operator==(const GroupShape&, const GroupShape&);
 };
 
+// How the document's time maps to frames: frame k shows time k / fps.
+struct AnimationSettings {
+  double fps = 24;                  // (0, 1000]
+  std::optional<double> duration;   // seconds; by default the latest end of the clips
+  friend bool operator==(const AnimationSettings&, const AnimationSettings&) = default;
+};
+inline constexpr std::int64_t kMaxFrames = 10'000'000;
+
 struct Scene {
   Canvas canvas;
+  AnimationSettings animation;
   std::vector<Shape> shapes;
   friend bool operator==(const Scene&, const Scene&) = default;
 };
@@ -196,7 +207,18 @@ struct RenderOptions {
   // Threads of the 3D renderer ("scene3d" shapes); 0: one per hardware thread. The pixels
   // do not depend on it.
   int threads = 0;
+  // The scene time, in seconds, at which animated shapes are drawn.
+  double time = 0;
 };
+
+// The animation's length: `animation.duration` when given, else the latest end of the
+// scene3d shapes' clips (0 for a still scene).
+double scene_duration(const Scene& scene);
+// round(duration * fps), at least 1: frames 0 .. n-1 cover [0, duration) and a looping
+// animation repeats without a doubled frame. At most kMaxFrames.
+std::int64_t frame_count(const Scene& scene);
+// Frame k's time: k / fps, computed the same way for a frame rendered alone or in a range.
+double frame_time(const Scene& scene, std::int64_t frame);
 
 // Draws one shape into an image (clipped to it); "clip" and "group" draw their shapes.
 Status draw_shape(Image& image, const Shape& shape);

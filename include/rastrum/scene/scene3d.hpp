@@ -9,15 +9,19 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "rastrum/anim/keyframes.hpp"
+#include "rastrum/anim/skinning.hpp"
 #include "rastrum/core/color.hpp"
 #include "rastrum/core/result.hpp"
 #include "rastrum/core/vec.hpp"
 #include "rastrum/render3d/lighting.hpp"
+#include "rastrum/render3d/mesh.hpp"
 #include "rastrum/render3d/pipeline.hpp"
 
 namespace rastrum::scene {
@@ -28,6 +32,8 @@ inline constexpr std::size_t kMaxNodes = 4096;                  // nodes in one 
 inline constexpr std::uint64_t kMaxMeshTriangles = 1'000'000;   // in one mesh
 inline constexpr std::uint64_t kMaxShapeTriangles = 4'000'000;  // in all of a shape's meshes
 inline constexpr std::uint64_t kMaxObjBytes = 64u << 20;        // an OBJ file's size
+inline constexpr std::size_t kMaxClips = 1024;                  // animations in one shape
+inline constexpr std::size_t kMaxKeys = 1'000'000;              // keys in all of them
 
 enum class Projection { perspective, orthographic };
 
@@ -99,8 +105,15 @@ struct ObjMesh {
   double crease_angle_deg = 30;
   friend bool operator==(const ObjMesh&, const ObjMesh&) = default;
 };
+// A mesh given as arrays: written in the document, or imported from a glTF file. Shared,
+// since a scene is copied by value and its meshes can be large; compared by content.
+struct DataMesh {
+  std::shared_ptr<const render3d::Mesh> mesh;
+  std::shared_ptr<const anim::SkinWeights> weights;  // null: not skinned
+  friend bool operator==(const DataMesh& a, const DataMesh& b);
+};
 using MeshSpec = std::variant<SphereMesh, CubeMesh, CylinderMesh, ConeMesh, DiskMesh, TorusMesh,
-                              TeapotMesh, ObjMesh>;
+                              TeapotMesh, ObjMesh, DataMesh>;
 
 // An upper bound of the triangles the built-in mesh has (0 for an OBJ file, whose count
 // is known once it is read).
@@ -110,13 +123,25 @@ std::uint64_t triangle_bound(const MeshSpec& mesh);
 struct Node3d {
   std::string name;
   int parent = -1;                    // an earlier node's index, or -1 for a root
-  Mat4 transform = Mat4::identity();  // local: the node's OPs composed as GL calls
+  Mat4 transform = Mat4::identity();  // the node's OPs composed as GL calls
+  // The animated part of the local transform, after `transform`: local = transform *
+  // T R S. Its rest value is the identity (or a glTF node's TRS); clips overwrite parts.
+  anim::Trs trs;
+  int skin = -1;  // into Scene3dShape::skins: the mesh follows that skeleton
   std::optional<MeshSpec> mesh;       // none: a joint that only carries a transform
   bool lit = true;                    // false: drawn in `color`, without lighting
   render3d::Material front, back;
   Rgba8 color{255, 255, 255, 255};
   std::string place;  // e.g. "nodes[0].children[2]", for messages
   friend bool operator==(const Node3d& a, const Node3d& b);
+};
+
+// A skeleton that skinned meshes follow: joints are nodes of the shape, and the inverse
+// bind matrices undo each joint's world matrix in the pose the mesh was modelled in.
+struct Skin3d {
+  std::vector<int> joints;
+  std::vector<Mat4> inverse_bind;
+  friend bool operator==(const Skin3d&, const Skin3d&) = default;
 };
 
 struct Scene3dShape {
@@ -135,6 +160,9 @@ struct Scene3dShape {
   render3d::SpecularModel specular_model = render3d::SpecularModel::half_vector;
   std::vector<Light3d> lights;  // at most render3d::kMaxLights
   std::vector<Node3d> nodes;    // pre-order: parents before their children
+  std::vector<anim::Clip> clips;  // tracks' `node` index `nodes`
+  std::vector<Skin3d> skins;
+  anim::SkinningMethod skinning = anim::SkinningMethod::linear_blend;
   friend bool operator==(const Scene3dShape& a, const Scene3dShape& b);
 };
 
@@ -142,7 +170,15 @@ struct Scene3dShape {
 Result<Mat4> view_matrix(const Camera3d& camera);
 // gluPerspective(fovy, aspect, near, far) or glOrtho(left, ..., far).
 Result<Mat4> projection_matrix(const Camera3d& camera, double aspect);
-// Every node's world matrix: its parent's world matrix times its local transform.
+// Every node's local matrix at scene time t (seconds): its transform times its TRS, with
+// every clip applied in order (a later clip wins where two animate the same property).
+std::vector<Mat4> local_transforms(const Scene3dShape& shape, double time);
+// Every node's world matrix: its parent's world matrix times its local transform. The
+// rest pose (no clip applied) when `time` is absent.
 std::vector<Mat4> world_transforms(const Scene3dShape& shape);
+std::vector<Mat4> world_transforms(const Scene3dShape& shape, double time);
+// When the shape's animation is over: the latest end of its clips (a repeating clip counts
+// one pass, a ping-pong clip a pass forth and back); 0 without clips.
+double animation_end(const Scene3dShape& shape);
 
 }  // namespace rastrum::scene

@@ -14,7 +14,7 @@
 namespace rastrum::scene {
 
 inline constexpr int kShowcaseWidth = 1024;
-inline constexpr int kShowcaseHeight = 2700;
+inline constexpr int kShowcaseHeight = 2920;
 
 struct ShowcasePanel {
   std::string_view name;
