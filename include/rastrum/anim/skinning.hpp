@@ -5,9 +5,9 @@
 // Skinning matrix of joint j: M_j = W_j * B_j, where W_j is the joint's world matrix now
 // and B_j the inverse of its world matrix in the bind pose. A vertex v with joints j_k and
 // weights w_k moves to
-//   linear blending:   sum_k w_k M_{j_k} v        (normals: the same blend of the
-//                                                 matrices' inverse transposes, then
-//                                                 normalised)
+//   linear blending:   A v with A = sum_k w_k M_{j_k}   (normals: A^-T n, the inverse
+//                                                   transpose of the blended matrix,
+//                                                   then normalised)
 //   dual quaternions:  the rigid motion of normalize(sum_k s_k w_k dq(M_{j_k})), where s_k
 //                      = +-1 keeps every quaternion in the first one's hemisphere.
 // Dual quaternions keep a twisted joint's volume where linear blending collapses it (the
@@ -66,6 +66,11 @@ std::vector<Mat4> joint_world_matrices(const Skeleton& skeleton, std::span<const
 std::vector<Mat4> skinning_matrices(const Skeleton& skeleton, std::span<const Mat4> joint_world);
 
 enum class SkinningMethod { linear_blend, dual_quaternion };
+
+// Whether dual-quaternion skinning takes this skinning matrix: bottom row (0, 0, 0, 1) and
+// upper 3x3 block R with R^T R = I, each within 1e-6, and det R > 0. A vertex with a
+// positive weight on a joint that is not rigid is skinned by linear blending.
+bool is_rigid(const Mat4& m);
 
 // The deformed copy of `rest`'s positions and normals (other arrays copied). `weights`
 // must have passed prepare_weights for this mesh and skeleton. The fast path works in

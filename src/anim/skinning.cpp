@@ -1,0 +1,478 @@
+// Skeletons, skin weights, and linear blend and dual-quaternion skinning: a reference in
+// double and a fast path in float.
+#include "rastrum/anim/skinning.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <thread>
+
+#include "rastrum/anim/quaternion.hpp"
+#include "rastrum/render3d/transform3d.hpp"
+
+namespace rastrum::anim {
+namespace {
+
+bool finite(const Mat4& m) {
+  for (const auto& row : m.m)
+    for (double v : row)
+      if (!std::isfinite(v)) return false;
+  return true;
+}
+
+// The checks every skinning call makes on its inputs (weights are assumed prepared; the
+// joint indices are checked here because they index memory).
+Status check_skin_inputs(const render3d::Mesh& rest, const SkinWeights& weights,
+                         std::span<const Mat4> skinning) {
+  const std::size_t n = rest.vertex_count();
+  if (rest.positions.size() != 3 * n) return make_error("skinning: positions not 3 per vertex");
+  if (!rest.normals.empty() && rest.normals.size() != rest.positions.size()) {
+    return make_error("skinning: normals neither empty nor one per vertex");
+  }
+  if (weights.joints.size() != n || weights.weights.size() != n) {
+    return make_error("skinning: " + std::to_string(weights.joints.size()) + " joint sets and " +
+                      std::to_string(weights.weights.size()) + " weight sets for " +
+                      std::to_string(n) + " vertices");
+  }
+  for (std::size_t j = 0; j < skinning.size(); ++j) {
+    if (!finite(skinning[j])) {
+      return make_error("skinning: matrix of joint " + std::to_string(j) + " is not finite");
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    for (int k = 0; k < kMaxJointsPerVertex; ++k) {
+      if (weights.joints[v][k] >= skinning.size()) {
+        return make_error("skinning: vertex " + std::to_string(v) + " uses joint " +
+                          std::to_string(weights.joints[v][k]) + " of " +
+                          std::to_string(skinning.size()));
+      }
+    }
+  }
+  return {};
+}
+
+// Copies what skinning does not change.
+void copy_unskinned(const render3d::Mesh& rest, render3d::Mesh& out) {
+  out.texcoords = rest.texcoords;
+  out.colors = rest.colors;
+  out.indices = rest.indices;
+  out.positions.resize(rest.positions.size());
+  out.normals.resize(rest.normals.size());
+}
+
+// The first slot with a positive weight: the hemisphere every dual quaternion of the vertex
+// is brought into. Prepared weights have one.
+int pivot_slot(const std::array<float, kMaxJointsPerVertex>& w) {
+  for (int k = 0; k < kMaxJointsPerVertex; ++k)
+    if (w[k] > 0) return k;
+  return 0;
+}
+
+// ---------------------------------------------------------------------------------------
+// The reference, in double.
+
+Vec3d normalize3(Vec3d v) {
+  const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  if (!(len > 0)) return {0, 0, 0};
+  return (1 / len) * v;
+}
+
+Vec3d cross3(Vec3d a, Vec3d b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+double dot3(Vec3d a, Vec3d b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+// The direction of A^-T n for the upper 3x3 block A: the cofactor matrix is det(A) A^-T,
+// so its product with n, times the sign of det(A), points the same way.
+Vec3d normal_by_inverse_transpose(const Mat4& a, Vec3d n) {
+  const Vec3d r0{a.m[0][0], a.m[0][1], a.m[0][2]};
+  const Vec3d r1{a.m[1][0], a.m[1][1], a.m[1][2]};
+  const Vec3d r2{a.m[2][0], a.m[2][1], a.m[2][2]};
+  const Vec3d c0 = cross3(r1, r2), c1 = cross3(r2, r0), c2 = cross3(r0, r1);
+  const double sign = dot3(r0, c0) < 0 ? -1.0 : 1.0;
+  return normalize3(sign * Vec3d{dot3(c0, n), dot3(c1, n), dot3(c2, n)});
+}
+
+}  // namespace
+
+bool is_rigid(const Mat4& m) {
+  constexpr double kTolerance = 1e-6;
+  if (std::abs(m.m[3][0]) > kTolerance || std::abs(m.m[3][1]) > kTolerance ||
+      std::abs(m.m[3][2]) > kTolerance || std::abs(m.m[3][3] - 1) > kTolerance) {
+    return false;
+  }
+  // R^T R = I: the columns are orthonormal.
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k)
+        s += m.m[k][i] * m.m[k][j];
+      if (std::abs(s - (i == j ? 1.0 : 0.0)) > kTolerance) return false;
+    }
+  }
+  return render3d::determinant(m) > 0;
+}
+
+Status check_skeleton(const Skeleton& skeleton) {
+  const std::size_t n = skeleton.parents.size();
+  if (n > kMaxJoints) {
+    return make_error("skeleton: " + std::to_string(n) + " joints, at most " +
+                      std::to_string(kMaxJoints));
+  }
+  if (skeleton.inverse_bind.size() != n) {
+    return make_error("skeleton: " + std::to_string(n) + " parents but " +
+                      std::to_string(skeleton.inverse_bind.size()) + " inverse bind matrices");
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    const int p = skeleton.parents[j];
+    if (p < -1 || p >= static_cast<int>(j)) {
+      return make_error("skeleton: joint " + std::to_string(j) + " has parent " +
+                        std::to_string(p) + ", not an earlier joint or -1");
+    }
+    if (!finite(skeleton.inverse_bind[j])) {
+      return make_error("skeleton: inverse bind matrix of joint " + std::to_string(j) +
+                        " is not finite");
+    }
+  }
+  return {};
+}
+
+Result<std::vector<Mat4>> inverse_bind_matrices(std::span<const Mat4> bind_world) {
+  std::vector<Mat4> out;
+  out.reserve(bind_world.size());
+  for (std::size_t j = 0; j < bind_world.size(); ++j) {
+    const auto inv = render3d::inverse(bind_world[j]);
+    if (!inv) {
+      return make_error("inverse bind matrices: bind matrix of joint " + std::to_string(j) +
+                        " is singular");
+    }
+    out.push_back(*inv);
+  }
+  return out;
+}
+
+Status prepare_weights(SkinWeights& weights, std::size_t vertex_count, std::size_t joint_count,
+                       WeightPolicy policy) {
+  if (weights.joints.size() != vertex_count || weights.weights.size() != vertex_count) {
+    return make_error("skin weights: " + std::to_string(weights.joints.size()) +
+                      " joint sets and " + std::to_string(weights.weights.size()) +
+                      " weight sets for " + std::to_string(vertex_count) + " vertices");
+  }
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    const std::string where = "skin weights: vertex " + std::to_string(v);
+    double sum = 0;
+    for (int k = 0; k < kMaxJointsPerVertex; ++k) {
+      const float w = weights.weights[v][k];
+      if (!std::isfinite(w))
+        return make_error(where + ": weight " + std::to_string(k) + " is not finite");
+      if (w < 0) return make_error(where + ": weight " + std::to_string(k) + " is negative");
+      if (weights.joints[v][k] >= joint_count) {
+        return make_error(where + ": joint " + std::to_string(weights.joints[v][k]) +
+                          " out of range (" + std::to_string(joint_count) + " joints)");
+      }
+      sum += w;
+    }
+    if (!(sum > 0)) return make_error(where + ": weights sum to zero");
+    if (policy == WeightPolicy::reject && std::abs(sum - 1) > 1e-3) {
+      return make_error(where + ": weights sum to " + std::to_string(sum) + ", not 1");
+    }
+  }
+  // Only once every vertex passed: an error leaves the weights as they were.
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    double sum = 0;
+    for (float w : weights.weights[v])
+      sum += w;
+    for (float& w : weights.weights[v])
+      w = static_cast<float>(w / sum);
+  }
+  return {};
+}
+
+std::vector<Mat4> joint_world_matrices(const Skeleton& skeleton, std::span<const Mat4> local) {
+  const std::size_t n = skeleton.parents.size();
+  std::vector<Mat4> world(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const Mat4 l = j < local.size() ? local[j] : Mat4::identity();
+    const int p = skeleton.parents[j];
+    world[j] = (p >= 0 && p < static_cast<int>(j)) ? world[static_cast<std::size_t>(p)] * l : l;
+  }
+  return world;
+}
+
+std::vector<Mat4> skinning_matrices(const Skeleton& skeleton, std::span<const Mat4> joint_world) {
+  const std::size_t n = std::min(skeleton.inverse_bind.size(), joint_world.size());
+  std::vector<Mat4> out(n);
+  for (std::size_t j = 0; j < n; ++j)
+    out[j] = joint_world[j] * skeleton.inverse_bind[j];
+  return out;
+}
+
+Status skin_reference(const render3d::Mesh& rest, const SkinWeights& weights,
+                      std::span<const Mat4> skinning, render3d::Mesh& out, SkinningMethod method) {
+  if (Status s = check_skin_inputs(rest, weights, skinning); !s) return s;
+  std::vector<DualQuat> dqs(skinning.size());
+  std::vector<char> rigid(skinning.size());
+  for (std::size_t j = 0; j < skinning.size(); ++j) {
+    rigid[j] = is_rigid(skinning[j]);
+    dqs[j] = dual_from_rigid(from_rotation_matrix(skinning[j]),
+                             {skinning[j].m[0][3], skinning[j].m[1][3], skinning[j].m[2][3]});
+  }
+  copy_unskinned(rest, out);
+  const bool has_normals = !rest.normals.empty();
+  for (std::size_t v = 0; v < rest.vertex_count(); ++v) {
+    const auto& js = weights.joints[v];
+    const auto& ws = weights.weights[v];
+    bool use_dq = method == SkinningMethod::dual_quaternion;
+    for (int k = 0; k < kMaxJointsPerVertex; ++k)
+      if (ws[k] > 0 && !rigid[js[k]]) use_dq = false;
+    Mat4 m;
+    if (use_dq) {
+      const DualQuat& pivot = dqs[js[pivot_slot(ws)]];
+      DualQuat b{{0, 0, 0, 0}, {0, 0, 0, 0}};
+      for (int k = 0; k < kMaxJointsPerVertex; ++k) {
+        const DualQuat& q = dqs[js[k]];
+        const double w = dot(q.real, pivot.real) < 0 ? -double{ws[k]} : double{ws[k]};
+        b.real = {b.real.w + w * q.real.w, b.real.x + w * q.real.x, b.real.y + w * q.real.y,
+                  b.real.z + w * q.real.z};
+        b.dual = {b.dual.w + w * q.dual.w, b.dual.x + w * q.dual.x, b.dual.y + w * q.dual.y,
+                  b.dual.z + w * q.dual.z};
+      }
+      m = to_matrix(b);
+    } else {
+      for (auto& row : m.m)
+        row = {0, 0, 0, 0};
+      for (int k = 0; k < kMaxJointsPerVertex; ++k)
+        for (int r = 0; r < 4; ++r)
+          for (int c = 0; c < 4; ++c)
+            m.m[r][c] += double{ws[k]} * skinning[js[k]].m[r][c];
+    }
+    const Point3d p{rest.positions[3 * v], rest.positions[3 * v + 1], rest.positions[3 * v + 2]};
+    // The blend is affine (the bottom rows of affine joints blend to (0, 0, 0, 1)); the
+    // position is M p without a divide.
+    const auto h = m.apply_homogeneous(p);
+    for (int i = 0; i < 3; ++i)
+      out.positions[3 * v + i] = static_cast<float>(h[i]);
+    if (has_normals) {
+      const Vec3d n{rest.normals[3 * v], rest.normals[3 * v + 1], rest.normals[3 * v + 2]};
+      const Vec3d r = use_dq ? normalize3(m.apply(n)) : normal_by_inverse_transpose(m, n);
+      out.normals[3 * v] = static_cast<float>(r.x);
+      out.normals[3 * v + 1] = static_cast<float>(r.y);
+      out.normals[3 * v + 2] = static_cast<float>(r.z);
+    }
+  }
+  return {};
+}
+
+// ---------------------------------------------------------------------------------------
+// The fast path, in float.
+
+namespace {
+
+// Per joint, prepared once per call: the upper 3x4 block row by row, the dual quaternion
+// (real w x y z, dual w x y z) and whether dual quaternions may take the joint.
+struct alignas(64) JointF {
+  float m[12];
+  float q[8];
+  float rigid;  // 1 or 0
+};
+
+struct Kernel {
+  const JointF* joints;
+  const float* positions;
+  const float* normals;  // null without normals
+  const std::array<std::uint16_t, kMaxJointsPerVertex>* joint_ids;
+  const std::array<float, kMaxJointsPerVertex>* weights;
+  float* out_positions;
+  float* out_normals;
+  bool dual;
+};
+
+// One vertex by linear blending.
+[[gnu::always_inline]] inline void linear_vertex(const Kernel& k, std::size_t v) {
+  const JointF& j0 = k.joints[k.joint_ids[v][0]];
+  const JointF& j1 = k.joints[k.joint_ids[v][1]];
+  const JointF& j2 = k.joints[k.joint_ids[v][2]];
+  const JointF& j3 = k.joints[k.joint_ids[v][3]];
+  const float w0 = k.weights[v][0], w1 = k.weights[v][1], w2 = k.weights[v][2],
+              w3 = k.weights[v][3];
+  float a[12];
+  for (int e = 0; e < 12; ++e)
+    a[e] = w0 * j0.m[e] + w1 * j1.m[e] + w2 * j2.m[e] + w3 * j3.m[e];
+  const float x = k.positions[3 * v], y = k.positions[3 * v + 1], z = k.positions[3 * v + 2];
+  k.out_positions[3 * v] = a[0] * x + a[1] * y + a[2] * z + a[3];
+  k.out_positions[3 * v + 1] = a[4] * x + a[5] * y + a[6] * z + a[7];
+  k.out_positions[3 * v + 2] = a[8] * x + a[9] * y + a[10] * z + a[11];
+  if (k.normals) {
+    const float nx = k.normals[3 * v], ny = k.normals[3 * v + 1], nz = k.normals[3 * v + 2];
+    // Cofactor rows: c0 = r1 x r2, c1 = r2 x r0, c2 = r0 x r1.
+    const float c00 = a[5] * a[10] - a[6] * a[9], c01 = a[6] * a[8] - a[4] * a[10],
+                c02 = a[4] * a[9] - a[5] * a[8];
+    const float c10 = a[9] * a[2] - a[10] * a[1], c11 = a[10] * a[0] - a[8] * a[2],
+                c12 = a[8] * a[1] - a[9] * a[0];
+    const float c20 = a[1] * a[6] - a[2] * a[5], c21 = a[2] * a[4] - a[0] * a[6],
+                c22 = a[0] * a[5] - a[1] * a[4];
+    const float det = a[0] * c00 + a[1] * c01 + a[2] * c02;
+    const float rx = c00 * nx + c01 * ny + c02 * nz;
+    const float ry = c10 * nx + c11 * ny + c12 * nz;
+    const float rz = c20 * nx + c21 * ny + c22 * nz;
+    const float len2 = rx * rx + ry * ry + rz * rz;
+    const float s = len2 > 0 ? (det < 0 ? -1.0f : 1.0f) / std::sqrt(len2) : 0.0f;
+    k.out_normals[3 * v] = rx * s;
+    k.out_normals[3 * v + 1] = ry * s;
+    k.out_normals[3 * v + 2] = rz * s;
+  }
+}
+
+// One vertex by dual quaternions, or by linear blending when one of its joints is not rigid.
+[[gnu::always_inline]] inline void dual_vertex(const Kernel& k, std::size_t v) {
+  const auto& ids = k.joint_ids[v];
+  const auto& ws = k.weights[v];
+  const JointF* j[4] = {&k.joints[ids[0]], &k.joints[ids[1]], &k.joints[ids[2]], &k.joints[ids[3]]};
+  float rigid = 1;
+  for (int s = 0; s < 4; ++s)
+    if (ws[s] > 0) rigid = std::min(rigid, j[s]->rigid);
+  if (rigid == 0) {
+    linear_vertex(k, v);
+    return;
+  }
+  const float* pivot = j[pivot_slot(ws)]->q;
+  float b[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  for (int s = 0; s < 4; ++s) {
+    const float* q = j[s]->q;
+    const float d = q[0] * pivot[0] + q[1] * pivot[1] + q[2] * pivot[2] + q[3] * pivot[3];
+    const float w = d < 0 ? -ws[s] : ws[s];
+    for (int e = 0; e < 8; ++e)
+      b[e] += w * q[e];
+  }
+  const float inv = 1.0f / std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3]);
+  const float rw = b[0] * inv, rx = b[1] * inv, ry = b[2] * inv, rz = b[3] * inv;
+  const float dw = b[4] * inv, dx = b[5] * inv, dy = b[6] * inv, dz = b[7] * inv;
+  // t = 2 vector(d conj(r)) = 2 (rw dv - dw rv + rv x dv).
+  const float tx = 2 * (rw * dx - dw * rx + (ry * dz - rz * dy));
+  const float ty = 2 * (rw * dy - dw * ry + (rz * dx - rx * dz));
+  const float tz = 2 * (rw * dz - dw * rz + (rx * dy - ry * dx));
+  // The rotation as a matrix, applied to the position and the normal.
+  const float xx = rx * rx, yy = ry * ry, zz = rz * rz, xy = rx * ry, xz = rx * rz, yz = ry * rz;
+  const float wx = rw * rx, wy = rw * ry, wz = rw * rz;
+  const float m00 = 1 - 2 * (yy + zz), m01 = 2 * (xy - wz), m02 = 2 * (xz + wy);
+  const float m10 = 2 * (xy + wz), m11 = 1 - 2 * (xx + zz), m12 = 2 * (yz - wx);
+  const float m20 = 2 * (xz - wy), m21 = 2 * (yz + wx), m22 = 1 - 2 * (xx + yy);
+  const float x = k.positions[3 * v], y = k.positions[3 * v + 1], z = k.positions[3 * v + 2];
+  k.out_positions[3 * v] = m00 * x + m01 * y + m02 * z + tx;
+  k.out_positions[3 * v + 1] = m10 * x + m11 * y + m12 * z + ty;
+  k.out_positions[3 * v + 2] = m20 * x + m21 * y + m22 * z + tz;
+  if (k.normals) {
+    const float nx = k.normals[3 * v], ny = k.normals[3 * v + 1], nz = k.normals[3 * v + 2];
+    const float ox = m00 * nx + m01 * ny + m02 * nz;
+    const float oy = m10 * nx + m11 * ny + m12 * nz;
+    const float oz = m20 * nx + m21 * ny + m22 * nz;
+    const float len2 = ox * ox + oy * oy + oz * oz;
+    const float s = len2 > 0 ? 1.0f / std::sqrt(len2) : 0.0f;
+    k.out_normals[3 * v] = ox * s;
+    k.out_normals[3 * v + 1] = oy * s;
+    k.out_normals[3 * v + 2] = oz * s;
+  }
+}
+
+[[gnu::always_inline]] inline void skin_range_body(const Kernel& k, std::size_t begin,
+                                                   std::size_t end) {
+  if (k.dual) {
+    for (std::size_t v = begin; v < end; ++v)
+      dual_vertex(k, v);
+  } else {
+    for (std::size_t v = begin; v < end; ++v)
+      linear_vertex(k, v);
+  }
+}
+
+void skin_range_portable(const Kernel& k, std::size_t begin, std::size_t end) {
+  skin_range_body(k, begin, end);
+}
+
+using RangeFn = void (*)(const Kernel&, std::size_t, std::size_t);
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// The same loop compiled for AVX2 with FMA, chosen at run time when the processor has both.
+__attribute__((target("avx2,fma"))) void skin_range_avx2(const Kernel& k, std::size_t begin,
+                                                         std::size_t end) {
+  skin_range_body(k, begin, end);
+}
+
+RangeFn choose_range_fn() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return skin_range_avx2;
+  return skin_range_portable;
+}
+#else
+RangeFn choose_range_fn() {
+  return skin_range_portable;
+}
+#endif
+
+// Vertices per chunk: a thread takes whole chunks, so no vertex's arithmetic depends on how
+// many threads there are.
+constexpr std::size_t kChunk = 4096;
+
+}  // namespace
+
+Status skin_mesh(const render3d::Mesh& rest, const SkinWeights& weights,
+                 std::span<const Mat4> skinning, render3d::Mesh& out, const SkinOptions& options) {
+  if (Status s = check_skin_inputs(rest, weights, skinning); !s) return s;
+  if (&out == &rest) return make_error("skin_mesh: the output mesh is the rest mesh");
+  std::vector<JointF> joints(skinning.size());
+  for (std::size_t j = 0; j < skinning.size(); ++j) {
+    const Mat4& m = skinning[j];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c)
+        joints[j].m[4 * r + c] = static_cast<float>(m.m[r][c]);
+    const DualQuat dq = dual_from_rigid(from_rotation_matrix(m), {m.m[0][3], m.m[1][3], m.m[2][3]});
+    const double q[8] = {dq.real.w, dq.real.x, dq.real.y, dq.real.z,
+                         dq.dual.w, dq.dual.x, dq.dual.y, dq.dual.z};
+    for (int e = 0; e < 8; ++e)
+      joints[j].q[e] = static_cast<float>(q[e]);
+    joints[j].rigid = is_rigid(m) ? 1.0f : 0.0f;
+  }
+  copy_unskinned(rest, out);
+  const std::size_t n = rest.vertex_count();
+  if (n == 0) return {};
+  const Kernel kernel{joints.data(),
+                      rest.positions.data(),
+                      rest.normals.empty() ? nullptr : rest.normals.data(),
+                      weights.joints.data(),
+                      weights.weights.data(),
+                      out.positions.data(),
+                      rest.normals.empty() ? nullptr : out.normals.data(),
+                      options.method == SkinningMethod::dual_quaternion};
+  static const RangeFn range_fn = choose_range_fn();
+
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::size_t threads = options.threads > 0 ? static_cast<std::size_t>(options.threads)
+                                            : std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min(threads, chunks);
+  // Thread t takes the chunks t, t + threads, ...
+  auto work = [&](std::size_t t) {
+    for (std::size_t c = t; c < chunks; c += threads)
+      range_fn(kernel, c * kChunk, std::min(n, (c + 1) * kChunk));
+  };
+  // A thread that cannot be started leaves its chunks to the calling thread; the result is
+  // the same.
+  std::vector<std::thread> pool;
+  std::size_t started = 1;
+  try {
+    pool.reserve(threads - 1);
+    for (; started < threads; ++started)
+      pool.emplace_back(work, started);
+  } catch (...) {
+  }
+  work(0);
+  for (std::size_t t = started; t < threads; ++t)
+    work(t);
+  for (auto& th : pool)
+    th.join();
+  return {};
+}
+
+}  // namespace rastrum::anim
