@@ -153,7 +153,8 @@ Status check_clip(const Clip& clip) {
 double clip_time(const Clip& clip, double scene_time) {
   const double local = (scene_time - clip.start) * clip.speed;
   if (!(local > 0)) return 0;
-  const double d = clip.duration;
+  // Without a duration a clip lasts until its last key.
+  const double d = clip.duration > 0 ? clip.duration : end_time(clip);
   switch (clip.loop) {
     case Loop::once:
       return std::min(local, d);
