@@ -13,6 +13,7 @@ endfunction()
 
 add_subdirectory(support)
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(raster)
 add_subdirectory(geometry)
 add_subdirectory(fractal)

@@ -762,7 +762,8 @@ Result<std::vector<Image>> decode_gif(std::span<const std::uint8_t> bytes,
     if (!image.RasterBits) return make_error("GIF: frame " + std::to_string(k) + " has no pixels");
     if (gcb.DisposalMode == DISPOSE_PREVIOUS) saved = canvas;
     const GifImageDesc& d = image.ImageDesc;
-    // The part of the frame's rectangle inside the canvas.
+    // The part of the frame's rectangle inside the canvas (empty, x0 >= x1 or y0 >= y1, for a
+    // frame wholly outside it).
     const int x0 = std::max(d.Left, 0), y0 = std::max(d.Top, 0);
     const int x1 = int(std::min<std::int64_t>(std::int64_t(d.Left) + d.Width, width));
     const int y1 = int(std::min<std::int64_t>(std::int64_t(d.Top) + d.Height, height));
@@ -784,7 +785,7 @@ Result<std::vector<Image>> decode_gif(std::span<const std::uint8_t> bytes,
         image_of_canvas(reinterpret_cast<const std::uint8_t*>(canvas.data()), width, height);
     if (!frame) return frame.error();
     frames.push_back(std::move(*frame));
-    if (gcb.DisposalMode == DISPOSE_BACKGROUND) {
+    if (gcb.DisposalMode == DISPOSE_BACKGROUND && x0 < x1) {
       // Browsers clear to transparent rather than to the background colour.
       for (int y = y0; y < y1; ++y)
         std::fill(canvas.begin() + std::ptrdiff_t(std::size_t(y) * w + std::size_t(x0)),
