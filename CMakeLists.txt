@@ -52,6 +52,7 @@ add_subdirectory(src/geometry)
 add_subdirectory(src/fractal)
 add_subdirectory(src/render3d)
 add_subdirectory(src/anim)
+add_subdirectory(src/gltf)
 add_subdirectory(src/gl)
 add_subdirectory(src/color)
 add_subdirectory(src/halftone)
@@ -69,7 +70,7 @@ add_library(rastrum::rastrum ALIAS rastrum)
 target_link_libraries(rastrum INTERFACE rastrum_core rastrum_io rastrum_raster rastrum_geometry
                                         rastrum_color rastrum_halftone rastrum_plot
                                         rastrum_fractal rastrum_render3d rastrum_anim
-                                        rastrum_scene)
+                                        rastrum_gltf rastrum_scene)
 set_target_properties(rastrum PROPERTIES EXPORT_NAME rastrum)
 
 add_subdirectory(apps/rastrum)

@@ -22,7 +22,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rastrumConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rastrum)
 
 # pkg-config: libraries in link order (dependants before dependencies).
-set(RASTRUM_PC_LIBS "-lrastrum_scene -lrastrum_anim -lrastrum_fractal -lrastrum_geometry -lrastrum_plot -lrastrum_raster -lrastrum_halftone -lrastrum_color -lrastrum_io -lrastrum_render3d -lrastrum_core")
+set(RASTRUM_PC_LIBS "-lrastrum_scene -lrastrum_gltf -lrastrum_anim -lrastrum_fractal -lrastrum_geometry -lrastrum_plot -lrastrum_raster -lrastrum_halftone -lrastrum_color -lrastrum_io -lrastrum_render3d -lrastrum_core")
 if(NOT BUILD_SHARED_LIBS)
   set(RASTRUM_PC_PRIVATE_LIBS "-ltinyobjloader -ltinygltf -lgif -lgmp -pthread")
   set(RASTRUM_PC_PRIVATE_REQUIRES "spng zlib libwebp libwebpmux libwebpdemux")
