@@ -374,7 +374,9 @@ Status parse_skin(const json& v, std::string_view path, std::size_t node_index,
   if (Status s = anim::prepare_weights(weights, data->mesh->vertex_count(), skin.joints.size(),
                                        policy);
       !s)
-    return fail(join(node.place, "mesh"), s.message());
+    return fail(std::string(path.substr(0, path.size() - std::string_view(".skin").size())) +
+                    ".mesh",
+                s.message());
   data->weights = std::make_shared<const anim::SkinWeights>(std::move(weights));
   node.skin = int(shape.skins.size());
   shape.skins.push_back(std::move(skin));
@@ -639,7 +641,7 @@ Status parse_animated_parts(const json& v, std::string_view path, std::string_vi
           for (const auto& j : data->weights->joints)
             for (std::uint16_t joint : j)
               if (joint >= skin.joints.size())
-                return fail(node.place, "a vertex names joint " + std::to_string(joint) +
+                return fail(join(path, node.place), "a vertex names joint " + std::to_string(joint) +
                                             " of a skin with " +
                                             std::to_string(skin.joints.size()) + " joints");
   }

@@ -893,7 +893,7 @@ DataMesh skinned_tube(double r, double half, int sides, int rings) {
   auto weights = std::make_shared<anim::SkinWeights>();
   for (int k = 0; k <= rings; ++k) {
     const double y = 2 * half * k / rings;
-    const double u = std::clamp((y - 0.75 * half) / (0.5 * half), 0.0, 1.0);
+    const double u = std::clamp((y - 0.8 * half) / (0.4 * half), 0.0, 1.0);
     const float lower = float(u * u * (3 - 2 * u));
     for (int a = 0; a < sides; ++a) {
       const double angle = 2 * std::numbers::pi * a / sides;
@@ -944,22 +944,22 @@ void panel_animation(std::vector<Shape>& shapes, const PixelRect& area) {
   const double band = 5 + kHole + 5;
   const double cell_gap = 6;
   const double cell_w = (x1 - x0 - 2 * cell_gap - (kFrames - 1) * cell_gap) / kFrames;
-  const DataMesh tube = skinned_tube(0.32, 1.1, 28, 28);
+  const DataMesh tube = skinned_tube(0.26, 1.0, 32, 40);
   for (int f = 0; f < kFrames; ++f) {
     const double cx0 = x0 + cell_gap + f * (cell_w + cell_gap);
     Scene3dShape s = scene3d_cell(cx0, y0 + band, cx0 + cell_w, y1 - band);
     s.shading = render3d::ShadeModel::phong;
     s.skinning = anim::SkinningMethod::dual_quaternion;
     s.camera.fovy_deg = 30;
-    s.camera.eye = {0.4, 1.6, 7.2};
-    s.camera.center = {0.6, 1.3, 0};
+    s.camera.eye = {-0.1, 1.3, 5.6};
+    s.camera.center = {-0.1, 1.05, 0};
     Node3d shoulder;  // node 0: the upper joint, slightly raised
     shoulder.name = "upper";
-    shoulder.transform = render3d::gl_translate(-0.2, 0.2, 0) * *render3d::gl_rotate(-28, 0, 0, 1);
+    shoulder.transform = render3d::gl_translate(0.25, 0.05, 0) * *render3d::gl_rotate(-10, 0, 0, 1);
     Node3d elbow;  // node 1: the lower joint, at the end of the upper bone
     elbow.name = "lower";
     elbow.parent = 0;
-    elbow.transform = render3d::gl_translate(0, 1.1, 0);
+    elbow.transform = render3d::gl_translate(0, 1.0, 0);
     s.nodes.push_back(std::move(shoulder));
     s.nodes.push_back(std::move(elbow));
     Node3d arm = mesh_node(
@@ -977,8 +977,8 @@ void panel_animation(std::vector<Shape>& shapes, const PixelRect& area) {
     anim::Clip clip;
     clip.duration = 1;
     clip.start = -double(f) / (kFrames - 1);
-    clip.tracks.push_back(turn_about_z(1, {{0, 0}, {0.5, 70}, {1, 115}}));
-    clip.tracks.push_back(turn_about_z(0, {{0, 0}, {0.5, 18}, {1, 8}}));
+    clip.tracks.push_back(turn_about_z(1, {{0, 0}, {0.5, 50}, {1, 95}}));
+    clip.tracks.push_back(turn_about_z(0, {{0, 0}, {0.5, -12}, {1, -20}}));
     s.clips.push_back(std::move(clip));
     shapes.emplace_back(std::move(s));
   }

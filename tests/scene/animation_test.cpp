@@ -146,7 +146,7 @@ TEST(SceneAnimation, Errors) {
   EXPECT_EQ(error_of(R"("nodes": [{"name": "a"}], "animations": [{"channels": [
       {"node": "a", "path": "spin", "keys": [{"time": 0, "value": 1}]}]}])"),
             "s.json: shapes[0].animations[0].channels[0].path: unknown channel path \"spin\" "
-            "(expected \"translation\", \"rotation\" or \"scale\")");
+            "(expected \"translation\", \"rotation\", or \"scale\")");
   EXPECT_EQ(error_of(R"("nodes": [{"name": "a"}], "animations": [{"channels": [
       {"node": "a", "path": "rotation", "keys": [{"time": 0, "value": [10, 0, 0, 0]}]}]}])"),
             "s.json: shapes[0].animations[0].channels[0].keys[0].value: expected a nonzero "
@@ -162,13 +162,13 @@ TEST(SceneAnimation, Errors) {
             "channel gives tangents, or none does");
   EXPECT_EQ(error_of(R"("nodes": [{"name": "a"}], "animations": [{"channels": [
       {"node": "a", "path": "scale", "keys": [{"time": 0, "value": 1, "in_tangent": [0, 0, 0]}]}]}])"),
-            "s.json: shapes[0].animations[0].channels[0].keys[0]: unknown key \"in_tangent\" in "
-            "a key (expected \"time\" or \"value\")");
+            "s.json: shapes[0].animations[0].channels[0].keys[0]: unknown key \"in_tangent\" "
+            "(keys of a key: \"time\", \"value\")");
   EXPECT_EQ(error_of(R"("nodes": [{"name": "a"}])", R"(, "animation": {"fps": 0})"),
             "s.json: animation.fps: 0 is out of range (0, 1000]");
-  EXPECT_EQ(error_of(R"("nodes": [{"name": "a"}], "skinning": "dual")"),
-            "s.json: shapes[0].skinning: unknown skinning method \"dual\" (did you mean "
-            "\"dual_quaternion\"?)");
+  EXPECT_EQ(error_of(R"("nodes": [{"name": "a"}], "skinning": "dual_quaternions")"),
+            "s.json: shapes[0].skinning: unknown skinning method \"dual_quaternions\" (did you "
+            "mean \"dual_quaternion\"?)");
 }
 
 TEST(SceneAnimation, DurationAndFrames) {
@@ -243,7 +243,7 @@ TEST(SceneSkinning, WeightPolicies) {
   EXPECT_FLOAT_EQ(data.weights->weights[2][1], 0.75f);
   const std::string refused = error_of(skinned_strip(R"(, "weights": "reject")", "[1, 3], [1, 3]"));
   EXPECT_NE(refused.find("s.json: shapes[0].nodes[1].mesh: "), std::string::npos) << refused;
-  EXPECT_NE(refused.find("vertex 2"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("vertex 2: weights sum to 4"), std::string::npos) << refused;
 }
 
 TEST(SceneSkinning, Errors) {
@@ -253,10 +253,10 @@ TEST(SceneSkinning, Errors) {
             "\"joints\" and \"weights\"");
   EXPECT_EQ(error_of(R"("nodes": [{"name": "j"}, {"mesh": {"positions": [[0, 0, 0]],
       "triangles": [], "joints": [[1]], "weights": [[1]]}, "skin": {"joints": ["j"]}}])")
-                .substr(0, 36),
-            "s.json: shapes[0].nodes[1].mesh: jo");
+                .substr(0, 35),
+            "s.json: shapes[0].nodes[1].mesh: sk");
   EXPECT_EQ(error_of(R"("nodes": [{"mesh": {"positions": [[0, 0, 0]], "triangles": [[0, 0, 1]]}}])"),
-            "s.json: shapes[0].nodes[0].mesh.triangles[0][2]: 1 is out of range [0, 0]");
+            "s.json: shapes[0].nodes[0].mesh.triangles[0][2]: 1 is out of range (0..0)");
   EXPECT_EQ(error_of(R"("nodes": [{"mesh": {"positions": [[0, 0, 0]], "triangles": [],
       "joints": [[0]]}}])"),
             "s.json: shapes[0].nodes[0].mesh: a skinned mesh gives both \"joints\" and "

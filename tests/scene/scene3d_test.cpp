@@ -219,7 +219,7 @@ TEST(Scene3dParse, ErrorsNameThePlace) {
       {R"("nodes": [], "colour": 1)",
        R"(shapes[0]: unknown key "colour" (keys of a scene3d: "type", "region", "camera", )"
        R"("background", "depth_test", "shading", "cull", "front_face", "light_model", )"
-       R"("specular_model", "lights", "materials", "nodes"))"},
+       R"("specular_model", "lights", "materials", "nodes", "animations", "skinning"))"},
       {R"("node": [])", R"(shapes[0]: unknown key "node" (did you mean "nodes"?))"},
       {"", R"(shapes[0]: missing key "nodes")"},
       {R"("nodes": {})", R"(shapes[0].nodes: expected an array of nodes, got {})"},
@@ -340,7 +340,7 @@ TEST(Scene3dParse, ErrorsNameThePlace) {
       {R"("nodes": [3])", R"(shapes[0].nodes[0]: expected a node object, got 3)"},
       {R"("nodes": [{"kids": []}])", R"(shapes[0].nodes[0]: unknown key "kids" (keys of a node: )"
                                      R"("name", "transform", "mesh", "material", "back_material", )"
-                                     R"("color", "children"))"},
+                                     R"("color", "skin", "gltf", "children"))"},
       {R"("nodes": [{"name": 1}])", R"(shapes[0].nodes[0].name: expected a string, got 1)"},
       {R"("nodes": [{"children": {}}])",
        R"(shapes[0].nodes[0].children: expected an array of nodes, got {})"},
