@@ -457,13 +457,15 @@ struct Importer {
       const tg::Material& src = m.materials[i];
       const std::string place = "materials[" + str(i) + "]";
       const auto& pbr = src.pbrMetallicRoughness;
-      if (pbr.baseColorFactor.size() != 4)
-        return fail(place, "baseColorFactor must have 4 numbers");
-      if (src.emissiveFactor.size() != 3) return fail(place, "emissiveFactor must have 3 numbers");
+      std::vector<double> base_factor = pbr.baseColorFactor, emissive = src.emissiveFactor;
+      if (base_factor.empty()) base_factor = {1, 1, 1, 1};
+      if (emissive.empty()) emissive = {0, 0, 0};
+      if (base_factor.size() != 4) return fail(place, "baseColorFactor must have 4 numbers");
+      if (emissive.size() != 3) return fail(place, "emissiveFactor must have 3 numbers");
       auto unit = [](double x) { return std::isfinite(x) ? std::clamp(x, 0.0, 1.0) : 0.0; };
       double base[4];
       for (int c = 0; c < 4; ++c)
-        base[c] = unit(pbr.baseColorFactor[std::size_t(c)]);
+        base[c] = unit(base_factor[std::size_t(c)]);
       const double metallic = unit(pbr.metallicFactor);
       const double roughness = unit(pbr.roughnessFactor);
       Material out;
@@ -476,8 +478,8 @@ struct Importer {
       gl.specular = {float(0.04 + (base[0] - 0.04) * metallic),
                      float(0.04 + (base[1] - 0.04) * metallic),
                      float(0.04 + (base[2] - 0.04) * metallic), alpha};
-      gl.emission = {float(unit(src.emissiveFactor[0])), float(unit(src.emissiveFactor[1])),
-                     float(unit(src.emissiveFactor[2])), alpha};
+      gl.emission = {float(unit(emissive[0])), float(unit(emissive[1])), float(unit(emissive[2])),
+                     alpha};
       // Beckmann roughness alpha = roughness^2 against the Blinn-Phong exponent with the
       // same highlight width: n = 2 / alpha^2 - 2.
       const double a = roughness * roughness;
@@ -503,7 +505,36 @@ struct Importer {
   // -------------------------------------------------------------------------------------
   // Meshes.
 
+  // The vertex and triangle counts the accessors announce, summed before anything is read.
+  Status budget() {
+    auto count_of = [&](int accessor) -> std::uint64_t {
+      return accessor >= 0 && std::size_t(accessor) < m.accessors.size()
+                 ? std::uint64_t(m.accessors[std::size_t(accessor)].count)
+                 : 0;
+    };
+    for (std::size_t i = 0; i < m.meshes.size(); ++i)
+      for (std::size_t p = 0; p < m.meshes[i].primitives.size(); ++p) {
+        const tg::Primitive& prim = m.meshes[i].primitives[p];
+        if (prim.mode < TINYGLTF_MODE_TRIANGLES) continue;
+        const std::string place = "meshes[" + str(i) + "].primitives[" + str(p) + "]";
+        auto it = prim.attributes.find("POSITION");
+        const std::uint64_t n = it == prim.attributes.end() ? 0 : count_of(it->second);
+        const std::uint64_t corners = prim.indices >= 0 ? count_of(prim.indices) : n;
+        vertices += n;
+        triangles +=
+            prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : (corners >= 3 ? corners - 2 : 0);
+        if (vertices > kMaxVertices)
+          return fail(place, "more than " + std::to_string(kMaxVertices) +
+                                 " vertices over all meshes, beyond the limit");
+        if (triangles > kMaxTriangles)
+          return fail(place, "more than " + std::to_string(kMaxTriangles) +
+                                 " triangles over all meshes, beyond the limit");
+      }
+    return {};
+  }
+
   Status meshes() {
+    if (Status s = budget(); !s) return s;
     for (std::size_t i = 0; i < m.meshes.size(); ++i) {
       const tg::Mesh& src = m.meshes[i];
       Mesh out;
@@ -551,11 +582,31 @@ struct Importer {
     auto pos_view = view(position, place + ".attributes.POSITION", Spec{{TINYGLTF_TYPE_VEC3}});
     if (!pos_view) return pos_view.error();
     const std::size_t n = pos_view->count;
-    vertices += n;
-    if (vertices > kMaxVertices)
-      return fail(place, "more than " + std::to_string(kMaxVertices) +
-                             " vertices over all meshes, beyond the limit");
 
+    // Indices, then triangles.
+    std::vector<std::uint32_t> idx;
+    std::size_t count = n;
+    View iv;
+    if (src.indices >= 0) {
+      Spec is{{TINYGLTF_TYPE_SCALAR}};
+      is.float_ok = false;
+      is.integer_ok = true;
+      is.uint_ok = true;
+      auto v = view(src.indices, place + ".indices", is);
+      if (!v) return v.error();
+      iv = *v;
+      count = iv.count;
+    } else if (src.indices < -1) {
+      return fail(place, "accessor " + str(src.indices) + " does not exist");
+    }
+    std::uint64_t tris = 0;
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+      if (count % 3 != 0)
+        return fail(place, str(count) + " vertices for TRIANGLES, not a multiple of 3");
+      tris = count / 3;
+    } else {
+      tris = count >= 3 ? count - 2 : 0;
+    }
     render3d::Mesh mesh;
     auto load = [&](const char* key, int index, const Spec& spec, std::vector<float>& dst,
                     int* comps) -> Status {
@@ -641,34 +692,6 @@ struct Importer {
       }
     }
 
-    // Indices, then triangles.
-    std::vector<std::uint32_t> idx;
-    std::size_t count = n;
-    View iv;
-    if (src.indices >= 0) {
-      Spec is{{TINYGLTF_TYPE_SCALAR}};
-      is.float_ok = false;
-      is.integer_ok = true;
-      is.uint_ok = true;
-      auto v = view(src.indices, place + ".indices", is);
-      if (!v) return v.error();
-      iv = *v;
-      count = iv.count;
-    } else if (src.indices < -1) {
-      return fail(place, "accessor " + str(src.indices) + " does not exist");
-    }
-    std::uint64_t tris = 0;
-    if (mode == TINYGLTF_MODE_TRIANGLES) {
-      if (count % 3 != 0)
-        return fail(place, str(count) + " vertices for TRIANGLES, not a multiple of 3");
-      tris = count / 3;
-    } else {
-      tris = count >= 3 ? count - 2 : 0;
-    }
-    triangles += tris;
-    if (triangles > kMaxTriangles)
-      return fail(place, "more than " + std::to_string(kMaxTriangles) +
-                             " triangles over all meshes, beyond the limit");
     idx.resize(count);
     for (std::size_t k = 0; k < count; ++k) {
       if (src.indices >= 0) {
