@@ -18,6 +18,7 @@ targets=(
   "png tests/fuzz/corpus-png tests/fuzz/png.dict 4096"
   "ifs tests/fuzz/corpus-ifs tests/fuzz/scene.dict 2048"
   "obj tests/fuzz/corpus-obj - 4096"
+  "gltf tests/fuzz/corpus-gltf tests/fuzz/gltf.dict 8192"
   "glut_events tests/fuzz/corpus-glut-events - 4096"
 )
 

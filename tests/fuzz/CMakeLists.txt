@@ -39,6 +39,13 @@ target_link_libraries(rastrum_fuzz_obj PRIVATE rastrum::render3d)
 target_link_options(rastrum_fuzz_obj PRIVATE -fsanitize=fuzzer)
 rastrum_warnings(rastrum_fuzz_obj)
 
+#   ./build-fuzz/bin/rastrum_fuzz_gltf -dict=tests/fuzz/gltf.dict -max_total_time=60 \
+#       CORPUS_COPY tests/fuzz/corpus-gltf
+add_executable(rastrum_fuzz_gltf fuzz_gltf.cpp)
+target_link_libraries(rastrum_fuzz_gltf PRIVATE rastrum::gltf)
+target_link_options(rastrum_fuzz_gltf PRIVATE -fsanitize=fuzzer)
+rastrum_warnings(rastrum_fuzz_gltf)
+
 #   ./build-fuzz/bin/rastrum_fuzz_glut_events -max_total_time=60 \
 #       CORPUS_COPY tests/fuzz/corpus-glut-events
 add_executable(rastrum_fuzz_glut_events fuzz_glut_events.cpp
