@@ -5,6 +5,7 @@
 #include "rastrum/gltf/gltf.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -132,8 +133,21 @@ bool inside_base(const FsState& fs, const std::string& path, std::string* rel) {
   return true;
 }
 
+// Images are not imported, so image files are not read at all: tinygltf takes a missing
+// image as a warning, not an error.
+bool image_file(const std::string& path) {
+  const auto dot = path.rfind('.');
+  if (dot == std::string::npos) return false;
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "ktx2" || ext == "webp" ||
+         ext == "gif" || ext == "bmp";
+}
+
 bool fs_exists(const std::string& path, void* user) {
   auto* fs = static_cast<FsState*>(user);
+  if (image_file(path)) return false;
   std::string rel;
   if (!inside_base(*fs, path, &rel)) {
     fs->refused = fs->base_dir.empty()
@@ -403,13 +417,15 @@ struct Importer {
 
   // All components of a float-valued accessor (normalized integers converted), checked
   // to be finite.
+  // `limit` bounds how many elements are read (the first ones).
   Result<std::vector<float>> floats(int index, const std::string& place, const Spec& spec,
-                                    int* components = nullptr) const {
+                                    int* components = nullptr, std::size_t limit = SIZE_MAX) const {
     auto v = view(index, place, spec);
     if (!v) return v.error();
+    const std::size_t count = std::min(v->count, limit);
     std::vector<float> out;
-    out.reserve(v->count * std::size_t(v->components));
-    for (std::size_t i = 0; i < v->count; ++i)
+    out.reserve(count * std::size_t(v->components));
+    for (std::size_t i = 0; i < count; ++i)
       for (int c = 0; c < v->components; ++c) {
         const double x = read_component(*v, i, c);
         if (!std::isfinite(x) || std::fabs(x) > double(std::numeric_limits<float>::max()))
@@ -910,12 +926,14 @@ struct Importer {
       out.skeleton.inverse_bind.assign(out.joints.size(), Mat4::identity());
       if (src.inverseBindMatrices >= 0) {
         const std::string at = place + ".inverseBindMatrices";
-        auto v = floats(src.inverseBindMatrices, at, Spec{{TINYGLTF_TYPE_MAT4}});
+        auto iv = view(src.inverseBindMatrices, at, Spec{{TINYGLTF_TYPE_MAT4}});
+        if (!iv) return iv.error();
+        if (iv->count < out.joints.size())
+          return fail(at, "accessor " + str(src.inverseBindMatrices) + " has " + str(iv->count) +
+                              " matrices for " + str(out.joints.size()) + " joints");
+        auto v = floats(src.inverseBindMatrices, at, Spec{{TINYGLTF_TYPE_MAT4}}, nullptr,
+                        out.joints.size());
         if (!v) return v.error();
-        if (v->size() / 16 < out.joints.size())
-          return fail(at, "accessor " + str(src.inverseBindMatrices) + " has " +
-                              str(v->size() / 16) + " matrices for " + str(out.joints.size()) +
-                              " joints");
         for (std::size_t j = 0; j < out.joints.size(); ++j)
           for (int r = 0; r < 4; ++r)
             for (int c = 0; c < 4; ++c)
@@ -1094,7 +1112,8 @@ Result<Asset> import_bytes(std::span<const std::uint8_t> bytes, const std::strin
                                     base_dir);
   if (!ok) {
     std::string why = first_line(err.empty() ? "tinygltf cannot read it" : err);
-    if (!fs.refused.empty()) why += " (" + fs.refused + ")";
+    if (!fs.refused.empty() && err.find("File ") != std::string::npos)
+      why += " (" + fs.refused + ")";
     return make_error(name + ": " + why);
   }
   Importer importer{model, name, options, {}, {}, 0, 0, 0, {}};

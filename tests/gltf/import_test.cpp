@@ -421,6 +421,16 @@ TEST(GltfImport, HandWrittenStripsAndFans) {
   }
 }
 
+TEST(GltfImport, TexturesAreNotImportedButWarnedAbout) {
+  // An external image (not even looked for) and an embedded one (not decoded).
+  auto r = import_file(RASTRUM_GLTF_TEST_DATA "/textured.gltf");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r->materials.size(), 1u);
+  EXPECT_EQ(r->meshes[0].primitives[0].material, 0);
+  ASSERT_EQ(r->warnings.size(), 1u);
+  EXPECT_EQ(r->warnings[0], "textures and images are not imported");
+}
+
 TEST(GltfImport, ExternalBuffersOnlyInsideTheFolder) {
   auto ok = import_file(RASTRUM_GLTF_TEST_DATA "/external.gltf");
   ASSERT_TRUE(ok.ok()) << ok.error().message;
@@ -774,6 +784,15 @@ TEST(GltfImportErrors, HugeCountsFailWithoutHugeAllocations) {
     strip.attributes["POSITION"] = 0;
     m.meshes[0].primitives = {strip, strip};
     expect_error(m, "meshes[0].primitives[1]: more than 4000000 triangles over all meshes");
+  }
+  {
+    // Only the matrices the joints need are read.
+    tinygltf::Model m = make_skinned_cylinder();
+    m.accessors[5].bufferView = -1;
+    m.accessors[5].count = 4000000000u;
+    auto r = round_trip(m, false);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->skins[0].skeleton.inverse_bind[1].m[0][0], 0);
   }
   {
     tinygltf::Model m = animated();
