@@ -5,6 +5,7 @@
 #include "rastrum/gltf/gltf.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -132,8 +133,21 @@ bool inside_base(const FsState& fs, const std::string& path, std::string* rel) {
   return true;
 }
 
+// Images are not imported, so image files are not read at all: tinygltf takes a missing
+// image as a warning, not an error.
+bool image_file(const std::string& path) {
+  const auto dot = path.rfind('.');
+  if (dot == std::string::npos) return false;
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "ktx2" || ext == "webp" ||
+         ext == "gif" || ext == "bmp";
+}
+
 bool fs_exists(const std::string& path, void* user) {
   auto* fs = static_cast<FsState*>(user);
+  if (image_file(path)) return false;
   std::string rel;
   if (!inside_base(*fs, path, &rel)) {
     fs->refused = fs->base_dir.empty()
@@ -403,13 +417,15 @@ struct Importer {
 
   // All components of a float-valued accessor (normalized integers converted), checked
   // to be finite.
+  // `limit` bounds how many elements are read (the first ones).
   Result<std::vector<float>> floats(int index, const std::string& place, const Spec& spec,
-                                    int* components = nullptr) const {
+                                    int* components = nullptr, std::size_t limit = SIZE_MAX) const {
     auto v = view(index, place, spec);
     if (!v) return v.error();
+    const std::size_t count = std::min(v->count, limit);
     std::vector<float> out;
-    out.reserve(v->count * std::size_t(v->components));
-    for (std::size_t i = 0; i < v->count; ++i)
+    out.reserve(count * std::size_t(v->components));
+    for (std::size_t i = 0; i < count; ++i)
       for (int c = 0; c < v->components; ++c) {
         const double x = read_component(*v, i, c);
         if (!std::isfinite(x) || std::fabs(x) > double(std::numeric_limits<float>::max()))
@@ -457,13 +473,15 @@ struct Importer {
       const tg::Material& src = m.materials[i];
       const std::string place = "materials[" + str(i) + "]";
       const auto& pbr = src.pbrMetallicRoughness;
-      if (pbr.baseColorFactor.size() != 4)
-        return fail(place, "baseColorFactor must have 4 numbers");
-      if (src.emissiveFactor.size() != 3) return fail(place, "emissiveFactor must have 3 numbers");
+      std::vector<double> base_factor = pbr.baseColorFactor, emissive = src.emissiveFactor;
+      if (base_factor.empty()) base_factor = {1, 1, 1, 1};
+      if (emissive.empty()) emissive = {0, 0, 0};
+      if (base_factor.size() != 4) return fail(place, "baseColorFactor must have 4 numbers");
+      if (emissive.size() != 3) return fail(place, "emissiveFactor must have 3 numbers");
       auto unit = [](double x) { return std::isfinite(x) ? std::clamp(x, 0.0, 1.0) : 0.0; };
       double base[4];
       for (int c = 0; c < 4; ++c)
-        base[c] = unit(pbr.baseColorFactor[std::size_t(c)]);
+        base[c] = unit(base_factor[std::size_t(c)]);
       const double metallic = unit(pbr.metallicFactor);
       const double roughness = unit(pbr.roughnessFactor);
       Material out;
@@ -476,8 +494,8 @@ struct Importer {
       gl.specular = {float(0.04 + (base[0] - 0.04) * metallic),
                      float(0.04 + (base[1] - 0.04) * metallic),
                      float(0.04 + (base[2] - 0.04) * metallic), alpha};
-      gl.emission = {float(unit(src.emissiveFactor[0])), float(unit(src.emissiveFactor[1])),
-                     float(unit(src.emissiveFactor[2])), alpha};
+      gl.emission = {float(unit(emissive[0])), float(unit(emissive[1])), float(unit(emissive[2])),
+                     alpha};
       // Beckmann roughness alpha = roughness^2 against the Blinn-Phong exponent with the
       // same highlight width: n = 2 / alpha^2 - 2.
       const double a = roughness * roughness;
@@ -503,7 +521,36 @@ struct Importer {
   // -------------------------------------------------------------------------------------
   // Meshes.
 
+  // The vertex and triangle counts the accessors announce, summed before anything is read.
+  Status budget() {
+    auto count_of = [&](int accessor) -> std::uint64_t {
+      return accessor >= 0 && std::size_t(accessor) < m.accessors.size()
+                 ? std::uint64_t(m.accessors[std::size_t(accessor)].count)
+                 : 0;
+    };
+    for (std::size_t i = 0; i < m.meshes.size(); ++i)
+      for (std::size_t p = 0; p < m.meshes[i].primitives.size(); ++p) {
+        const tg::Primitive& prim = m.meshes[i].primitives[p];
+        if (prim.mode < TINYGLTF_MODE_TRIANGLES) continue;
+        const std::string place = "meshes[" + str(i) + "].primitives[" + str(p) + "]";
+        auto it = prim.attributes.find("POSITION");
+        const std::uint64_t n = it == prim.attributes.end() ? 0 : count_of(it->second);
+        const std::uint64_t corners = prim.indices >= 0 ? count_of(prim.indices) : n;
+        vertices += n;
+        triangles +=
+            prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : (corners >= 3 ? corners - 2 : 0);
+        if (vertices > kMaxVertices)
+          return fail(place, "more than " + std::to_string(kMaxVertices) +
+                                 " vertices over all meshes, beyond the limit");
+        if (triangles > kMaxTriangles)
+          return fail(place, "more than " + std::to_string(kMaxTriangles) +
+                                 " triangles over all meshes, beyond the limit");
+      }
+    return {};
+  }
+
   Status meshes() {
+    if (Status s = budget(); !s) return s;
     for (std::size_t i = 0; i < m.meshes.size(); ++i) {
       const tg::Mesh& src = m.meshes[i];
       Mesh out;
@@ -551,11 +598,31 @@ struct Importer {
     auto pos_view = view(position, place + ".attributes.POSITION", Spec{{TINYGLTF_TYPE_VEC3}});
     if (!pos_view) return pos_view.error();
     const std::size_t n = pos_view->count;
-    vertices += n;
-    if (vertices > kMaxVertices)
-      return fail(place, "more than " + std::to_string(kMaxVertices) +
-                             " vertices over all meshes, beyond the limit");
 
+    // Indices, then triangles.
+    std::vector<std::uint32_t> idx;
+    std::size_t count = n;
+    View iv;
+    if (src.indices >= 0) {
+      Spec is{{TINYGLTF_TYPE_SCALAR}};
+      is.float_ok = false;
+      is.integer_ok = true;
+      is.uint_ok = true;
+      auto v = view(src.indices, place + ".indices", is);
+      if (!v) return v.error();
+      iv = *v;
+      count = iv.count;
+    } else if (src.indices < -1) {
+      return fail(place, "accessor " + str(src.indices) + " does not exist");
+    }
+    std::uint64_t tris = 0;
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+      if (count % 3 != 0)
+        return fail(place, str(count) + " vertices for TRIANGLES, not a multiple of 3");
+      tris = count / 3;
+    } else {
+      tris = count >= 3 ? count - 2 : 0;
+    }
     render3d::Mesh mesh;
     auto load = [&](const char* key, int index, const Spec& spec, std::vector<float>& dst,
                     int* comps) -> Status {
@@ -641,34 +708,6 @@ struct Importer {
       }
     }
 
-    // Indices, then triangles.
-    std::vector<std::uint32_t> idx;
-    std::size_t count = n;
-    View iv;
-    if (src.indices >= 0) {
-      Spec is{{TINYGLTF_TYPE_SCALAR}};
-      is.float_ok = false;
-      is.integer_ok = true;
-      is.uint_ok = true;
-      auto v = view(src.indices, place + ".indices", is);
-      if (!v) return v.error();
-      iv = *v;
-      count = iv.count;
-    } else if (src.indices < -1) {
-      return fail(place, "accessor " + str(src.indices) + " does not exist");
-    }
-    std::uint64_t tris = 0;
-    if (mode == TINYGLTF_MODE_TRIANGLES) {
-      if (count % 3 != 0)
-        return fail(place, str(count) + " vertices for TRIANGLES, not a multiple of 3");
-      tris = count / 3;
-    } else {
-      tris = count >= 3 ? count - 2 : 0;
-    }
-    triangles += tris;
-    if (triangles > kMaxTriangles)
-      return fail(place, "more than " + std::to_string(kMaxTriangles) +
-                             " triangles over all meshes, beyond the limit");
     idx.resize(count);
     for (std::size_t k = 0; k < count; ++k) {
       if (src.indices >= 0) {
@@ -887,12 +926,14 @@ struct Importer {
       out.skeleton.inverse_bind.assign(out.joints.size(), Mat4::identity());
       if (src.inverseBindMatrices >= 0) {
         const std::string at = place + ".inverseBindMatrices";
-        auto v = floats(src.inverseBindMatrices, at, Spec{{TINYGLTF_TYPE_MAT4}});
+        auto iv = view(src.inverseBindMatrices, at, Spec{{TINYGLTF_TYPE_MAT4}});
+        if (!iv) return iv.error();
+        if (iv->count < out.joints.size())
+          return fail(at, "accessor " + str(src.inverseBindMatrices) + " has " + str(iv->count) +
+                              " matrices for " + str(out.joints.size()) + " joints");
+        auto v = floats(src.inverseBindMatrices, at, Spec{{TINYGLTF_TYPE_MAT4}}, nullptr,
+                        out.joints.size());
         if (!v) return v.error();
-        if (v->size() / 16 < out.joints.size())
-          return fail(at, "accessor " + str(src.inverseBindMatrices) + " has " +
-                              str(v->size() / 16) + " matrices for " + str(out.joints.size()) +
-                              " joints");
         for (std::size_t j = 0; j < out.joints.size(); ++j)
           for (int r = 0; r < 4; ++r)
             for (int c = 0; c < 4; ++c)
@@ -1071,7 +1112,8 @@ Result<Asset> import_bytes(std::span<const std::uint8_t> bytes, const std::strin
                                     base_dir);
   if (!ok) {
     std::string why = first_line(err.empty() ? "tinygltf cannot read it" : err);
-    if (!fs.refused.empty()) why += " (" + fs.refused + ")";
+    if (!fs.refused.empty() && err.find("File ") != std::string::npos)
+      why += " (" + fs.refused + ")";
     return make_error(name + ": " + why);
   }
   Importer importer{model, name, options, {}, {}, 0, 0, 0, {}};
