@@ -955,7 +955,7 @@ void panel_animation(std::vector<Shape>& shapes, const PixelRect& area) {
     s.camera.center = {-0.1, 1.05, 0};
     Node3d shoulder;  // node 0: the upper joint, slightly raised
     shoulder.name = "upper";
-    shoulder.transform = render3d::gl_translate(0.25, 0.05, 0) * *render3d::gl_rotate(-10, 0, 0, 1);
+    shoulder.transform = render3d::gl_translate(-0.3, 0.05, 0) * *render3d::gl_rotate(-10, 0, 0, 1);
     Node3d elbow;  // node 1: the lower joint, at the end of the upper bone
     elbow.name = "lower";
     elbow.parent = 0;
@@ -967,10 +967,11 @@ void panel_animation(std::vector<Shape>& shapes, const PixelRect& area) {
         material({0.12f, 0.18f, 0.25f, 1}, {0.30f, 0.72f, 0.86f, 1}, {0.9f, 0.9f, 0.9f, 1}, 50));
     arm.skin = 0;
     s.nodes.push_back(std::move(arm));
+    // The tube is modelled with the upper joint at the origin and the lower one a unit up:
+    // the inverse bind matrices undo just that, so the shoulder's placement moves it.
     Skin3d skin;
     skin.joints = {0, 1};
-    for (const Mat4& world : world_transforms(s))
-      if (skin.inverse_bind.size() < 2) skin.inverse_bind.push_back(*render3d::inverse(world));
+    skin.inverse_bind = {Mat4::identity(), render3d::gl_translate(0, -1, 0)};
     s.skins.push_back(std::move(skin));
     // One second of motion; each frame of the strip shows it a sixth of a second later,
     // by starting its copy of the clip that much earlier.
