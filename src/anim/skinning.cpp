@@ -4,8 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <thread>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 #include "rastrum/anim/quaternion.hpp"
 #include "rastrum/render3d/transform3d.hpp"
@@ -271,16 +276,14 @@ Status skin_reference(const render3d::Mesh& rest, const SkinWeights& weights,
 
 namespace {
 
-// Per joint, prepared once per call: the upper 3x4 block row by row, the dual quaternion
-// (real w x y z, dual w x y z) and whether dual quaternions may take the joint.
-struct alignas(64) JointF {
-  float m[12];
-  float q[8];
-  float rigid;  // 1 or 0
-};
+// Per joint, prepared once per call, kJointFloats floats at a 64-byte boundary: the 3x4
+// block column by column (c0, c1, c2, translation; each x y z 0), then the dual quaternion
+// (real x y z w, dual x y z w), then 1 when dual quaternions may take the joint, else 0.
+constexpr std::size_t kJointFloats = 32;
+constexpr std::size_t kDual = 16, kRigid = 24;
 
 struct Kernel {
-  const JointF* joints;
+  const float* joints;
   const float* positions;
   const float* normals;  // null without normals
   const std::array<std::uint16_t, kMaxJointsPerVertex>* joint_ids;
@@ -290,116 +293,217 @@ struct Kernel {
   bool dual;
 };
 
-// One vertex by linear blending.
-[[gnu::always_inline]] inline void linear_vertex(const Kernel& k, std::size_t v) {
-  const JointF& j0 = k.joints[k.joint_ids[v][0]];
-  const JointF& j1 = k.joints[k.joint_ids[v][1]];
-  const JointF& j2 = k.joints[k.joint_ids[v][2]];
-  const JointF& j3 = k.joints[k.joint_ids[v][3]];
-  const float w0 = k.weights[v][0], w1 = k.weights[v][1], w2 = k.weights[v][2],
-              w3 = k.weights[v][3];
-  float a[12];
-  for (int e = 0; e < 12; ++e)
-    a[e] = w0 * j0.m[e] + w1 * j1.m[e] + w2 * j2.m[e] + w3 * j3.m[e];
-  const float x = k.positions[3 * v], y = k.positions[3 * v + 1], z = k.positions[3 * v + 2];
-  k.out_positions[3 * v] = a[0] * x + a[1] * y + a[2] * z + a[3];
-  k.out_positions[3 * v + 1] = a[4] * x + a[5] * y + a[6] * z + a[7];
-  k.out_positions[3 * v + 2] = a[8] * x + a[9] * y + a[10] * z + a[11];
-  if (k.normals) {
-    const float nx = k.normals[3 * v], ny = k.normals[3 * v + 1], nz = k.normals[3 * v + 2];
-    // Cofactor rows: c0 = r1 x r2, c1 = r2 x r0, c2 = r0 x r1.
-    const float c00 = a[5] * a[10] - a[6] * a[9], c01 = a[6] * a[8] - a[4] * a[10],
-                c02 = a[4] * a[9] - a[5] * a[8];
-    const float c10 = a[9] * a[2] - a[10] * a[1], c11 = a[10] * a[0] - a[8] * a[2],
-                c12 = a[8] * a[1] - a[9] * a[0];
-    const float c20 = a[1] * a[6] - a[2] * a[5], c21 = a[2] * a[4] - a[0] * a[6],
-                c22 = a[0] * a[5] - a[1] * a[4];
-    const float det = a[0] * c00 + a[1] * c01 + a[2] * c02;
-    const float rx = c00 * nx + c01 * ny + c02 * nz;
-    const float ry = c10 * nx + c11 * ny + c12 * nz;
-    const float rz = c20 * nx + c21 * ny + c22 * nz;
-    const float len2 = rx * rx + ry * ry + rz * rz;
-    const float s = len2 > 0 ? (det < 0 ? -1.0f : 1.0f) / std::sqrt(len2) : 0.0f;
-    k.out_normals[3 * v] = rx * s;
-    k.out_normals[3 * v + 1] = ry * s;
-    k.out_normals[3 * v + 2] = rz * s;
-  }
-}
-
-// One vertex by dual quaternions, or by linear blending when one of its joints is not rigid.
-[[gnu::always_inline]] inline void dual_vertex(const Kernel& k, std::size_t v) {
+// Whether every joint with a positive weight is rigid, and the pivot slot.
+[[gnu::always_inline]] inline bool rigid_vertex(const Kernel& k, std::size_t v) {
   const auto& ids = k.joint_ids[v];
   const auto& ws = k.weights[v];
-  const JointF* j[4] = {&k.joints[ids[0]], &k.joints[ids[1]], &k.joints[ids[2]], &k.joints[ids[3]]};
-  float rigid = 1;
-  for (int s = 0; s < 4; ++s)
-    if (ws[s] > 0) rigid = std::min(rigid, j[s]->rigid);
-  if (rigid == 0) {
-    linear_vertex(k, v);
-    return;
+  bool rigid = true;
+  for (int s = 0; s < kMaxJointsPerVertex; ++s)
+    rigid &= !(ws[s] > 0) || k.joints[ids[s] * kJointFloats + kRigid] != 0;
+  return rigid;
+}
+
+// Portable: one vertex by linear blending, all outputs computed before any is stored.
+inline void linear_vertex(const Kernel& k, std::size_t v) {
+  const auto& ids = k.joint_ids[v];
+  const auto& ws = k.weights[v];
+  const float* j0 = k.joints + ids[0] * kJointFloats;
+  const float* j1 = k.joints + ids[1] * kJointFloats;
+  const float* j2 = k.joints + ids[2] * kJointFloats;
+  const float* j3 = k.joints + ids[3] * kJointFloats;
+  float a[16];
+  for (int e = 0; e < 16; ++e)
+    a[e] = ws[0] * j0[e] + ws[1] * j1[e] + ws[2] * j2[e] + ws[3] * j3[e];
+  const float x = k.positions[3 * v], y = k.positions[3 * v + 1], z = k.positions[3 * v + 2];
+  const float px = a[0] * x + a[4] * y + a[8] * z + a[12];
+  const float py = a[1] * x + a[5] * y + a[9] * z + a[13];
+  const float pz = a[2] * x + a[6] * y + a[10] * z + a[14];
+  if (k.normals) {
+    const float nx = k.normals[3 * v], ny = k.normals[3 * v + 1], nz = k.normals[3 * v + 2];
+    // A^-T n = ((c1 x c2) nx + (c2 x c0) ny + (c0 x c1) nz) / det A.
+    const float x1x = a[5] * a[10] - a[6] * a[9], x1y = a[6] * a[8] - a[4] * a[10],
+                x1z = a[4] * a[9] - a[5] * a[8];
+    const float x2x = a[9] * a[2] - a[10] * a[1], x2y = a[10] * a[0] - a[8] * a[2],
+                x2z = a[8] * a[1] - a[9] * a[0];
+    const float x3x = a[1] * a[6] - a[2] * a[5], x3y = a[2] * a[4] - a[0] * a[6],
+                x3z = a[0] * a[5] - a[1] * a[4];
+    const float det = a[0] * x1x + a[1] * x1y + a[2] * x1z;
+    const float rx = x1x * nx + x2x * ny + x3x * nz;
+    const float ry = x1y * nx + x2y * ny + x3y * nz;
+    const float rz = x1z * nx + x2z * ny + x3z * nz;
+    const float len2 = rx * rx + ry * ry + rz * rz;
+    const float f = len2 > 0 ? (det < 0 ? -1.0f : 1.0f) / std::sqrt(len2) : 0.0f;
+    k.out_normals[3 * v] = rx * f;
+    k.out_normals[3 * v + 1] = ry * f;
+    k.out_normals[3 * v + 2] = rz * f;
   }
-  const float* pivot = j[pivot_slot(ws)]->q;
+  k.out_positions[3 * v] = px;
+  k.out_positions[3 * v + 1] = py;
+  k.out_positions[3 * v + 2] = pz;
+}
+
+// Portable: one vertex by dual quaternions (the caller checked that its joints are rigid).
+inline void dual_vertex(const Kernel& k, std::size_t v) {
+  const auto& ids = k.joint_ids[v];
+  const auto& ws = k.weights[v];
+  const float* pivot = k.joints + ids[pivot_slot(ws)] * kJointFloats + kDual;
   float b[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-  for (int s = 0; s < 4; ++s) {
-    const float* q = j[s]->q;
+  for (int s = 0; s < kMaxJointsPerVertex; ++s) {
+    const float* q = k.joints + ids[s] * kJointFloats + kDual;
     const float d = q[0] * pivot[0] + q[1] * pivot[1] + q[2] * pivot[2] + q[3] * pivot[3];
     const float w = d < 0 ? -ws[s] : ws[s];
     for (int e = 0; e < 8; ++e)
       b[e] += w * q[e];
   }
   const float inv = 1.0f / std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3]);
-  const float rw = b[0] * inv, rx = b[1] * inv, ry = b[2] * inv, rz = b[3] * inv;
-  const float dw = b[4] * inv, dx = b[5] * inv, dy = b[6] * inv, dz = b[7] * inv;
+  const float rx = b[0] * inv, ry = b[1] * inv, rz = b[2] * inv, rw = b[3] * inv;
+  const float dx = b[4] * inv, dy = b[5] * inv, dz = b[6] * inv, dw = b[7] * inv;
   // t = 2 vector(d conj(r)) = 2 (rw dv - dw rv + rv x dv).
   const float tx = 2 * (rw * dx - dw * rx + (ry * dz - rz * dy));
   const float ty = 2 * (rw * dy - dw * ry + (rz * dx - rx * dz));
   const float tz = 2 * (rw * dz - dw * rz + (rx * dy - ry * dx));
-  // The rotation as a matrix, applied to the position and the normal.
   const float xx = rx * rx, yy = ry * ry, zz = rz * rz, xy = rx * ry, xz = rx * rz, yz = ry * rz;
   const float wx = rw * rx, wy = rw * ry, wz = rw * rz;
   const float m00 = 1 - 2 * (yy + zz), m01 = 2 * (xy - wz), m02 = 2 * (xz + wy);
   const float m10 = 2 * (xy + wz), m11 = 1 - 2 * (xx + zz), m12 = 2 * (yz - wx);
   const float m20 = 2 * (xz - wy), m21 = 2 * (yz + wx), m22 = 1 - 2 * (xx + yy);
   const float x = k.positions[3 * v], y = k.positions[3 * v + 1], z = k.positions[3 * v + 2];
-  k.out_positions[3 * v] = m00 * x + m01 * y + m02 * z + tx;
-  k.out_positions[3 * v + 1] = m10 * x + m11 * y + m12 * z + ty;
-  k.out_positions[3 * v + 2] = m20 * x + m21 * y + m22 * z + tz;
+  const float px = m00 * x + m01 * y + m02 * z + tx;
+  const float py = m10 * x + m11 * y + m12 * z + ty;
+  const float pz = m20 * x + m21 * y + m22 * z + tz;
   if (k.normals) {
     const float nx = k.normals[3 * v], ny = k.normals[3 * v + 1], nz = k.normals[3 * v + 2];
     const float ox = m00 * nx + m01 * ny + m02 * nz;
     const float oy = m10 * nx + m11 * ny + m12 * nz;
     const float oz = m20 * nx + m21 * ny + m22 * nz;
     const float len2 = ox * ox + oy * oy + oz * oz;
-    const float s = len2 > 0 ? 1.0f / std::sqrt(len2) : 0.0f;
-    k.out_normals[3 * v] = ox * s;
-    k.out_normals[3 * v + 1] = oy * s;
-    k.out_normals[3 * v + 2] = oz * s;
+    const float f = len2 > 0 ? 1.0f / std::sqrt(len2) : 0.0f;
+    k.out_normals[3 * v] = ox * f;
+    k.out_normals[3 * v + 1] = oy * f;
+    k.out_normals[3 * v + 2] = oz * f;
   }
-}
-
-[[gnu::always_inline]] inline void skin_range_body(const Kernel& k, std::size_t begin,
-                                                   std::size_t end) {
-  if (k.dual) {
-    for (std::size_t v = begin; v < end; ++v)
-      dual_vertex(k, v);
-  } else {
-    for (std::size_t v = begin; v < end; ++v)
-      linear_vertex(k, v);
-  }
+  k.out_positions[3 * v] = px;
+  k.out_positions[3 * v + 1] = py;
+  k.out_positions[3 * v + 2] = pz;
 }
 
 void skin_range_portable(const Kernel& k, std::size_t begin, std::size_t end) {
-  skin_range_body(k, begin, end);
+  for (std::size_t v = begin; v < end; ++v) {
+    if (k.dual && rigid_vertex(k, v)) {
+      dual_vertex(k, v);
+    } else {
+      linear_vertex(k, v);
+    }
+  }
 }
 
 using RangeFn = void (*)(const Kernel&, std::size_t, std::size_t);
 
 #if defined(__x86_64__) && defined(__GNUC__)
-// The same loop compiled for AVX2 with FMA, chosen at run time when the processor has both.
+// AVX2 with FMA: one vertex at a time, the four joints' columns (or dual quaternions)
+// blended in 256-bit registers, the rest in 128-bit lanes x y z (w).
+#define RASTRUM_AVX2 __attribute__((target("avx2,fma"), always_inline)) inline
+
+RASTRUM_AVX2 __m128 cross4(__m128 a, __m128 b) {
+  // The w lane comes out 0 (a.w b.w - a.w b.w).
+  const __m128 a_yzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
+  const __m128 b_yzx = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1));
+  const __m128 c = _mm_fmsub_ps(a, b_yzx, _mm_mul_ps(a_yzx, b));
+  return _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 0, 2, 1));
+}
+
+RASTRUM_AVX2 __m128 load3(const float* p) {
+  return _mm_setr_ps(p[0], p[1], p[2], 0.0f);
+}
+
+RASTRUM_AVX2 void store3(float* p, __m128 v) {
+  _mm_storel_pi(reinterpret_cast<__m64*>(p), v);
+  _mm_store_ss(p + 2, _mm_movehl_ps(v, v));
+}
+
+// v / |v| over x y z; 0 for a zero vector; times `sign`.
+RASTRUM_AVX2 __m128 normalize3(__m128 v, float sign) {
+  const float len2 = _mm_cvtss_f32(_mm_dp_ps(v, v, 0x71));
+  const float f = len2 > 0 ? sign / std::sqrt(len2) : 0.0f;
+  return _mm_mul_ps(v, _mm_set1_ps(f));
+}
+
+// rotate(x) = x + 2 u x (u x x + rw x), u the vector part of r (the w lanes cancel).
+RASTRUM_AVX2 __m128 rotate_by(__m128 r, __m128 rw, __m128 x) {
+  return _mm_fmadd_ps(_mm_set1_ps(2.0f), cross4(r, _mm_fmadd_ps(rw, x, cross4(r, x))), x);
+}
+
+RASTRUM_AVX2 void linear_vertex_avx2(const Kernel& k, std::size_t v) {
+  const auto& ids = k.joint_ids[v];
+  const auto& ws = k.weights[v];
+  __m256 c01 = _mm256_setzero_ps(), c23 = _mm256_setzero_ps();
+  for (int s = 0; s < kMaxJointsPerVertex; ++s) {
+    const float* j = k.joints + ids[s] * kJointFloats;
+    const __m256 w = _mm256_set1_ps(ws[s]);
+    c01 = _mm256_fmadd_ps(w, _mm256_load_ps(j), c01);
+    c23 = _mm256_fmadd_ps(w, _mm256_load_ps(j + 8), c23);
+  }
+  const __m128 c0 = _mm256_castps256_ps128(c01), c1 = _mm256_extractf128_ps(c01, 1);
+  const __m128 c2 = _mm256_castps256_ps128(c23), c3 = _mm256_extractf128_ps(c23, 1);
+  const float* p = k.positions + 3 * v;
+  const __m128 out_p =
+      _mm_fmadd_ps(c0, _mm_set1_ps(p[0]),
+                   _mm_fmadd_ps(c1, _mm_set1_ps(p[1]), _mm_fmadd_ps(c2, _mm_set1_ps(p[2]), c3)));
+  if (k.normals) {
+    const float* n = k.normals + 3 * v;
+    const __m128 x1 = cross4(c1, c2), x2 = cross4(c2, c0), x3 = cross4(c0, c1);
+    const float det = _mm_cvtss_f32(_mm_dp_ps(c0, x1, 0x71));
+    const __m128 r =
+        _mm_fmadd_ps(x1, _mm_set1_ps(n[0]),
+                     _mm_fmadd_ps(x2, _mm_set1_ps(n[1]), _mm_mul_ps(x3, _mm_set1_ps(n[2]))));
+    store3(k.out_normals + 3 * v, normalize3(r, det < 0 ? -1.0f : 1.0f));
+  }
+  store3(k.out_positions + 3 * v, out_p);
+}
+
+RASTRUM_AVX2 void dual_vertex_avx2(const Kernel& k, std::size_t v) {
+  const auto& ids = k.joint_ids[v];
+  const auto& ws = k.weights[v];
+  const __m128 pivot = _mm_load_ps(k.joints + ids[pivot_slot(ws)] * kJointFloats + kDual);
+  __m256 b = _mm256_setzero_ps();
+  for (int s = 0; s < kMaxJointsPerVertex; ++s) {
+    const float* j = k.joints + ids[s] * kJointFloats + kDual;
+    const __m256 q = _mm256_load_ps(j);
+    const float d = _mm_cvtss_f32(_mm_dp_ps(_mm256_castps256_ps128(q), pivot, 0xF1));
+    b = _mm256_fmadd_ps(_mm256_set1_ps(d < 0 ? -ws[s] : ws[s]), q, b);
+  }
+  __m128 r = _mm256_castps256_ps128(b), d = _mm256_extractf128_ps(b, 1);
+  const __m128 inv = _mm_set1_ps(1.0f / std::sqrt(_mm_cvtss_f32(_mm_dp_ps(r, r, 0xF1))));
+  r = _mm_mul_ps(r, inv);
+  d = _mm_mul_ps(d, inv);
+  const __m128 rw = _mm_shuffle_ps(r, r, _MM_SHUFFLE(3, 3, 3, 3));
+  const __m128 dw = _mm_shuffle_ps(d, d, _MM_SHUFFLE(3, 3, 3, 3));
+  const __m128 two = _mm_set1_ps(2.0f);
+  // t = 2 (rw dv - dw rv + rv x dv); its w lane is 0.
+  const __m128 t =
+      _mm_mul_ps(two, _mm_add_ps(_mm_fmsub_ps(rw, d, _mm_mul_ps(dw, r)), cross4(r, d)));
+  const __m128 out_p = _mm_add_ps(rotate_by(r, rw, load3(k.positions + 3 * v)), t);
+  if (k.normals)
+    store3(k.out_normals + 3 * v, normalize3(rotate_by(r, rw, load3(k.normals + 3 * v)), 1.0f));
+  store3(k.out_positions + 3 * v, out_p);
+}
+
 __attribute__((target("avx2,fma"))) void skin_range_avx2(const Kernel& k, std::size_t begin,
                                                          std::size_t end) {
-  skin_range_body(k, begin, end);
+  if (k.dual) {
+    for (std::size_t v = begin; v < end; ++v) {
+      if (rigid_vertex(k, v)) {
+        dual_vertex_avx2(k, v);
+      } else {
+        linear_vertex_avx2(k, v);
+      }
+    }
+  } else {
+    for (std::size_t v = begin; v < end; ++v)
+      linear_vertex_avx2(k, v);
+  }
 }
+#undef RASTRUM_AVX2
 
 RangeFn choose_range_fn() {
   __builtin_cpu_init();
@@ -422,23 +526,28 @@ Status skin_mesh(const render3d::Mesh& rest, const SkinWeights& weights,
                  std::span<const Mat4> skinning, render3d::Mesh& out, const SkinOptions& options) {
   if (Status s = check_skin_inputs(rest, weights, skinning); !s) return s;
   if (&out == &rest) return make_error("skin_mesh: the output mesh is the rest mesh");
-  std::vector<JointF> joints(skinning.size());
+  // The joint table, 64-byte aligned for the 256-bit loads.
+  std::vector<float> table(skinning.size() * kJointFloats + 16, 0.0f);
+  float* joints = table.data();
+  while (reinterpret_cast<std::uintptr_t>(joints) % 64 != 0)
+    ++joints;
   for (std::size_t j = 0; j < skinning.size(); ++j) {
     const Mat4& m = skinning[j];
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c)
-        joints[j].m[4 * r + c] = static_cast<float>(m.m[r][c]);
+    float* f = joints + j * kJointFloats;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 3; ++r)
+        f[4 * c + r] = static_cast<float>(m.m[r][c]);
     const DualQuat dq = dual_from_rigid(from_rotation_matrix(m), {m.m[0][3], m.m[1][3], m.m[2][3]});
-    const double q[8] = {dq.real.w, dq.real.x, dq.real.y, dq.real.z,
-                         dq.dual.w, dq.dual.x, dq.dual.y, dq.dual.z};
+    const double q[8] = {dq.real.x, dq.real.y, dq.real.z, dq.real.w,
+                         dq.dual.x, dq.dual.y, dq.dual.z, dq.dual.w};
     for (int e = 0; e < 8; ++e)
-      joints[j].q[e] = static_cast<float>(q[e]);
-    joints[j].rigid = is_rigid(m) ? 1.0f : 0.0f;
+      f[kDual + e] = static_cast<float>(q[e]);
+    f[kRigid] = is_rigid(m) ? 1.0f : 0.0f;
   }
   copy_unskinned(rest, out);
   const std::size_t n = rest.vertex_count();
   if (n == 0) return {};
-  const Kernel kernel{joints.data(),
+  const Kernel kernel{joints,
                       rest.positions.data(),
                       rest.normals.empty() ? nullptr : rest.normals.data(),
                       weights.joints.data(),
@@ -447,6 +556,7 @@ Status skin_mesh(const render3d::Mesh& rest, const SkinWeights& weights,
                       rest.normals.empty() ? nullptr : out.normals.data(),
                       options.method == SkinningMethod::dual_quaternion};
   static const RangeFn range_fn = choose_range_fn();
+  const RangeFn fn = options.portable ? skin_range_portable : range_fn;
 
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   std::size_t threads = options.threads > 0 ? static_cast<std::size_t>(options.threads)
@@ -455,7 +565,7 @@ Status skin_mesh(const render3d::Mesh& rest, const SkinWeights& weights,
   // Thread t takes the chunks t, t + threads, ...
   auto work = [&](std::size_t t) {
     for (std::size_t c = t; c < chunks; c += threads)
-      range_fn(kernel, c * kChunk, std::min(n, (c + 1) * kChunk));
+      fn(kernel, c * kChunk, std::min(n, (c + 1) * kChunk));
   };
   // A thread that cannot be started leaves its chunks to the calling thread; the result is
   // the same.

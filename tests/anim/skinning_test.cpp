@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <numbers>
 #include <random>
@@ -451,12 +452,17 @@ double distance_to_axis(const Mesh& m, std::size_t v) {
 
 TEST(CandyWrapper, LinearBlendCollapsesDualQuaternionsKeepTheRadius) {
   const CandyWrapper c = candy_wrapper();
-  for (int fast = 0; fast < 2; ++fast) {
+  // The reference, the fast path, and the fast path's portable loop.
+  for (int variant = 0; variant < 3; ++variant) {
     Mesh lin, dq;
-    if (fast) {
-      ASSERT_TRUE(skin_mesh(c.mesh, c.weights, c.skinning, lin).ok());
+    if (variant > 0) {
+      const bool portable = variant == 2;
       ASSERT_TRUE(
-          skin_mesh(c.mesh, c.weights, c.skinning, dq, {SkinningMethod::dual_quaternion, 1}).ok());
+          skin_mesh(c.mesh, c.weights, c.skinning, lin, {SkinningMethod::linear_blend, 1, portable})
+              .ok());
+      ASSERT_TRUE(skin_mesh(c.mesh, c.weights, c.skinning, dq,
+                            {SkinningMethod::dual_quaternion, 1, portable})
+                      .ok());
     } else {
       ASSERT_TRUE(skin_reference(c.mesh, c.weights, c.skinning, lin).ok());
       ASSERT_TRUE(
@@ -485,7 +491,9 @@ TEST(CandyWrapper, LinearBlendCollapsesDualQuaternionsKeepTheRadius) {
 TEST(SkinMesh, FastPathMatchesReference) {
   std::mt19937 rng(104);
   double worst_p = 0, worst_n = 0;
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < 600; ++trial) {
+    // Both loops: the processor's (AVX2 where it has it) and the portable one.
+    const bool portable = trial % 2 == 1;
     const int joints = std::uniform_int_distribution<int>(1, 32)(rng);
     const bool scaled = trial % 3 != 0;  // dual quaternions: some trials all rigid
     Rig rig = random_rig(rng, joints, scaled);
@@ -494,7 +502,8 @@ TEST(SkinMesh, FastPathMatchesReference) {
     for (SkinningMethod method : {SkinningMethod::linear_blend, SkinningMethod::dual_quaternion}) {
       Mesh ref, fast;
       ASSERT_TRUE(skin_reference(skin.mesh, skin.weights, rig.skinning, ref, method).ok());
-      ASSERT_TRUE(skin_mesh(skin.mesh, skin.weights, rig.skinning, fast, {method, 1}).ok());
+      ASSERT_TRUE(
+          skin_mesh(skin.mesh, skin.weights, rig.skinning, fast, {method, 1, portable}).ok());
       for (std::size_t v = 0; v < 300; ++v) {
         double big = 0;
         glm::dmat3 a(0.0);
@@ -526,8 +535,11 @@ TEST(SkinMesh, FastPathMatchesReference) {
       }
     }
   }
-  RecordProperty("worst_position_error", std::to_string(worst_p));
-  RecordProperty("worst_normal_error", std::to_string(worst_n));
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g", worst_p);
+  RecordProperty("worst_position_error", text);
+  std::snprintf(text, sizeof text, "%.3g", worst_n);
+  RecordProperty("worst_normal_error", text);
 }
 
 TEST(SkinMesh, SameBytesForAnyThreadCount) {
@@ -547,6 +559,12 @@ TEST(SkinMesh, SameBytesForAnyThreadCount) {
     for (int threads : {2, 3, 7, 0}) {
       Mesh many;
       ASSERT_TRUE(skin_mesh(skin.mesh, skin.weights, m, many, {method, threads}).ok());
+      Mesh portable_one, portable_many;
+      ASSERT_TRUE(skin_mesh(skin.mesh, skin.weights, m, portable_one, {method, 1, true}).ok());
+      ASSERT_TRUE(
+          skin_mesh(skin.mesh, skin.weights, m, portable_many, {method, threads, true}).ok());
+      EXPECT_EQ(portable_one.positions, portable_many.positions);
+      EXPECT_EQ(portable_one.normals, portable_many.normals);
       ASSERT_EQ(many.positions.size(), one.positions.size());
       EXPECT_EQ(0, std::memcmp(many.positions.data(), one.positions.data(),
                                one.positions.size() * sizeof(float)))

@@ -79,6 +79,9 @@ bool is_rigid(const Mat4& m);
 struct SkinOptions {
   SkinningMethod method = SkinningMethod::linear_blend;
   int threads = 1;
+  // The portable loop even where the processor has AVX2 and FMA (for tests; the two
+  // loops round differently, each within the bound the tests check).
+  bool portable = false;
 };
 Status skin_mesh(const render3d::Mesh& rest, const SkinWeights& weights,
                  std::span<const Mat4> skinning, render3d::Mesh& out,
