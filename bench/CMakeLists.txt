@@ -10,7 +10,7 @@ endif()
 
 add_executable(rastrum_bench main.cpp bench_raster.cpp bench_half_space.cpp bench_fill.cpp
                              bench_clip_line.cpp bench_clip_polygon.cpp bench_color.cpp
-                             bench_dither.cpp bench_fractal.cpp)
+                             bench_dither.cpp bench_fractal.cpp bench_skinning.cpp)
 target_link_libraries(rastrum_bench PRIVATE rastrum::rastrum benchmark::benchmark)
 rastrum_warnings(rastrum_bench)
 

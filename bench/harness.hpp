@@ -77,6 +77,10 @@ void register_dither_cases();
 void register_fractal_cases();
 void register_render3d_cases();
 void register_gl_cases();
+// Skinning (bench_skinning.cpp): plain benchmarks, not drawings; the summary prints each
+// one's vertices per second and its ratio to the glm anchor, false when a check failed.
+void register_skinning_cases();
+bool print_skinning_summary();
 // When this process was started as a child of the benchmark (`--mesa-child ...`, by
 // bench_render3d.cpp), serves the parent and returns the exit status; else returns -1.
 int run_as_child(int argc, char** argv);

@@ -272,6 +272,7 @@ int main(int argc, char** argv) {
   register_fractal_cases();
   register_render3d_cases();
   register_gl_cases();
+  register_skinning_cases();
   std::printf(
       "rastrum_bench%s: workloads W1, W2, W4, W5 generated and checked "
       "(W4 shoelace area %.2f px^2)\n",
@@ -290,6 +291,7 @@ int main(int argc, char** argv) {
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   print_ratio_table(reporter);
+  if (!print_skinning_summary()) g_failures.push_back("skinning: a check failed");
   benchmark::Shutdown();
 
   if (!g_failures.empty()) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <thread>
 
@@ -421,11 +422,24 @@ RASTRUM_AVX2 void store3(float* p, __m128 v) {
   _mm_store_ss(p + 2, _mm_movehl_ps(v, v));
 }
 
-// v / |v| over x y z; 0 for a zero vector; times `sign`.
-RASTRUM_AVX2 __m128 normalize3(__m128 v, float sign) {
-  const float len2 = _mm_cvtss_f32(_mm_dp_ps(v, v, 0x71));
-  const float f = len2 > 0 ? sign / std::sqrt(len2) : 0.0f;
-  return _mm_mul_ps(v, _mm_set1_ps(f));
+// The sum of the four lanes, in every lane.
+RASTRUM_AVX2 __m128 hsum4(__m128 v) {
+  const __m128 t = _mm_add_ps(v, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 3, 0, 1)));
+  return _mm_add_ps(t, _mm_shuffle_ps(t, t, _MM_SHUFFLE(1, 0, 3, 2)));
+}
+
+// 1 / sqrt(x) in every lane, to about 2 ulp: the 12-bit estimate and one Newton step.
+// x is at least the smallest normal float, so a zero vector times it stays zero.
+RASTRUM_AVX2 __m128 rsqrt_nr(__m128 x) {
+  x = _mm_max_ps(x, _mm_set1_ps(std::numeric_limits<float>::min()));
+  const __m128 y = _mm_rsqrt_ps(x);
+  const __m128 half_x_yy = _mm_mul_ps(_mm_mul_ps(_mm_set1_ps(0.5f), x), _mm_mul_ps(y, y));
+  return _mm_mul_ps(y, _mm_sub_ps(_mm_set1_ps(1.5f), half_x_yy));
+}
+
+// v / |v| over the four lanes (a w lane of 0 leaves x y z); 0 for a zero vector.
+RASTRUM_AVX2 __m128 normalize4(__m128 v) {
+  return _mm_mul_ps(v, rsqrt_nr(hsum4(_mm_mul_ps(v, v))));
 }
 
 // rotate(x) = x + 2 u x (u x x + rw x), u the vector part of r (the w lanes cancel).
@@ -452,11 +466,12 @@ RASTRUM_AVX2 void linear_vertex_avx2(const Kernel& k, std::size_t v) {
   if (k.normals) {
     const float* n = k.normals + 3 * v;
     const __m128 x1 = cross4(c1, c2), x2 = cross4(c2, c0), x3 = cross4(c0, c1);
-    const float det = _mm_cvtss_f32(_mm_dp_ps(c0, x1, 0x71));
+    // det A = c0 . (c1 x c2); its sign bit flips the result's.
+    const __m128 sign = _mm_and_ps(hsum4(_mm_mul_ps(c0, x1)), _mm_set1_ps(-0.0f));
     const __m128 r =
         _mm_fmadd_ps(x1, _mm_set1_ps(n[0]),
                      _mm_fmadd_ps(x2, _mm_set1_ps(n[1]), _mm_mul_ps(x3, _mm_set1_ps(n[2]))));
-    store3(k.out_normals + 3 * v, normalize3(r, det < 0 ? -1.0f : 1.0f));
+    store3(k.out_normals + 3 * v, _mm_xor_ps(normalize4(r), sign));
   }
   store3(k.out_positions + 3 * v, out_p);
 }
@@ -464,16 +479,15 @@ RASTRUM_AVX2 void linear_vertex_avx2(const Kernel& k, std::size_t v) {
 RASTRUM_AVX2 void dual_vertex_avx2(const Kernel& k, std::size_t v) {
   const auto& ids = k.joint_ids[v];
   const auto& ws = k.weights[v];
-  const __m128 pivot = _mm_load_ps(k.joints + ids[pivot_slot(ws)] * kJointFloats + kDual);
+  const float* pivot = k.joints + ids[pivot_slot(ws)] * kJointFloats + kDual;
   __m256 b = _mm256_setzero_ps();
   for (int s = 0; s < kMaxJointsPerVertex; ++s) {
     const float* j = k.joints + ids[s] * kJointFloats + kDual;
-    const __m256 q = _mm256_load_ps(j);
-    const float d = _mm_cvtss_f32(_mm_dp_ps(_mm256_castps256_ps128(q), pivot, 0xF1));
-    b = _mm256_fmadd_ps(_mm256_set1_ps(d < 0 ? -ws[s] : ws[s]), q, b);
+    const float d = j[0] * pivot[0] + j[1] * pivot[1] + j[2] * pivot[2] + j[3] * pivot[3];
+    b = _mm256_fmadd_ps(_mm256_set1_ps(d < 0 ? -ws[s] : ws[s]), _mm256_load_ps(j), b);
   }
   __m128 r = _mm256_castps256_ps128(b), d = _mm256_extractf128_ps(b, 1);
-  const __m128 inv = _mm_set1_ps(1.0f / std::sqrt(_mm_cvtss_f32(_mm_dp_ps(r, r, 0xF1))));
+  const __m128 inv = rsqrt_nr(hsum4(_mm_mul_ps(r, r)));
   r = _mm_mul_ps(r, inv);
   d = _mm_mul_ps(d, inv);
   const __m128 rw = _mm_shuffle_ps(r, r, _MM_SHUFFLE(3, 3, 3, 3));
@@ -484,23 +498,145 @@ RASTRUM_AVX2 void dual_vertex_avx2(const Kernel& k, std::size_t v) {
       _mm_mul_ps(two, _mm_add_ps(_mm_fmsub_ps(rw, d, _mm_mul_ps(dw, r)), cross4(r, d)));
   const __m128 out_p = _mm_add_ps(rotate_by(r, rw, load3(k.positions + 3 * v)), t);
   if (k.normals)
-    store3(k.out_normals + 3 * v, normalize3(rotate_by(r, rw, load3(k.normals + 3 * v)), 1.0f));
+    store3(k.out_normals + 3 * v, normalize4(rotate_by(r, rw, load3(k.normals + 3 * v))));
   store3(k.out_positions + 3 * v, out_p);
+}
+
+// Two vertices at once, one in each 128-bit half of the 256-bit registers: the same
+// operations lane by lane as the one-vertex functions above, so the same results, with
+// twice the work in flight.
+RASTRUM_AVX2 __m256 pair(__m128 lo, __m128 hi) {
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), hi, 1);
+}
+RASTRUM_AVX2 __m256 load_pair(const float* a, const float* b) {
+  return pair(_mm_load_ps(a), _mm_load_ps(b));
+}
+RASTRUM_AVX2 __m256 broadcast_pair(float a, float b) {
+  return pair(_mm_set1_ps(a), _mm_set1_ps(b));
+}
+RASTRUM_AVX2 __m256 load3_pair(const float* a, const float* b) {
+  return pair(load3(a), load3(b));
+}
+RASTRUM_AVX2 void store3_pair(float* a, float* b, __m256 v) {
+  store3(a, _mm256_castps256_ps128(v));
+  store3(b, _mm256_extractf128_ps(v, 1));
+}
+RASTRUM_AVX2 __m256 cross8(__m256 a, __m256 b) {
+  const __m256 a_yzx = _mm256_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
+  const __m256 b_yzx = _mm256_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1));
+  const __m256 c = _mm256_fmsub_ps(a, b_yzx, _mm256_mul_ps(a_yzx, b));
+  return _mm256_shuffle_ps(c, c, _MM_SHUFFLE(3, 0, 2, 1));
+}
+RASTRUM_AVX2 __m256 hsum8(__m256 v) {
+  const __m256 t = _mm256_add_ps(v, _mm256_shuffle_ps(v, v, _MM_SHUFFLE(2, 3, 0, 1)));
+  return _mm256_add_ps(t, _mm256_shuffle_ps(t, t, _MM_SHUFFLE(1, 0, 3, 2)));
+}
+RASTRUM_AVX2 __m256 rsqrt_nr8(__m256 x) {
+  x = _mm256_max_ps(x, _mm256_set1_ps(std::numeric_limits<float>::min()));
+  // _mm256_rsqrt_ps gives the same estimate as _mm_rsqrt_ps lane by lane.
+  const __m256 y = _mm256_rsqrt_ps(x);
+  const __m256 half_x_yy =
+      _mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(0.5f), x), _mm256_mul_ps(y, y));
+  return _mm256_mul_ps(y, _mm256_sub_ps(_mm256_set1_ps(1.5f), half_x_yy));
+}
+RASTRUM_AVX2 __m256 normalize8(__m256 v) {
+  return _mm256_mul_ps(v, rsqrt_nr8(hsum8(_mm256_mul_ps(v, v))));
+}
+RASTRUM_AVX2 __m256 rotate_by8(__m256 r, __m256 rw, __m256 x) {
+  return _mm256_fmadd_ps(_mm256_set1_ps(2.0f), cross8(r, _mm256_fmadd_ps(rw, x, cross8(r, x))), x);
+}
+
+RASTRUM_AVX2 void linear_pair_avx2(const Kernel& k, std::size_t v) {
+  const auto& ia = k.joint_ids[v];
+  const auto& ib = k.joint_ids[v + 1];
+  const auto& wa = k.weights[v];
+  const auto& wb = k.weights[v + 1];
+  __m256 c0 = _mm256_setzero_ps(), c1 = c0, c2 = c0, c3 = c0;
+  for (int s = 0; s < kMaxJointsPerVertex; ++s) {
+    const float* ja = k.joints + ia[s] * kJointFloats;
+    const float* jb = k.joints + ib[s] * kJointFloats;
+    const __m256 w = broadcast_pair(wa[s], wb[s]);
+    c0 = _mm256_fmadd_ps(w, load_pair(ja, jb), c0);
+    c1 = _mm256_fmadd_ps(w, load_pair(ja + 4, jb + 4), c1);
+    c2 = _mm256_fmadd_ps(w, load_pair(ja + 8, jb + 8), c2);
+    c3 = _mm256_fmadd_ps(w, load_pair(ja + 12, jb + 12), c3);
+  }
+  const float* pa = k.positions + 3 * v;
+  const float* pb = pa + 3;
+  const __m256 out_p =
+      _mm256_fmadd_ps(c0, broadcast_pair(pa[0], pb[0]),
+                      _mm256_fmadd_ps(c1, broadcast_pair(pa[1], pb[1]),
+                                      _mm256_fmadd_ps(c2, broadcast_pair(pa[2], pb[2]), c3)));
+  if (k.normals) {
+    const float* na = k.normals + 3 * v;
+    const float* nb = na + 3;
+    const __m256 x1 = cross8(c1, c2), x2 = cross8(c2, c0), x3 = cross8(c0, c1);
+    const __m256 sign = _mm256_and_ps(hsum8(_mm256_mul_ps(c0, x1)), _mm256_set1_ps(-0.0f));
+    const __m256 r =
+        _mm256_fmadd_ps(x1, broadcast_pair(na[0], nb[0]),
+                        _mm256_fmadd_ps(x2, broadcast_pair(na[1], nb[1]),
+                                        _mm256_mul_ps(x3, broadcast_pair(na[2], nb[2]))));
+    store3_pair(k.out_normals + 3 * v, k.out_normals + 3 * v + 3,
+                _mm256_xor_ps(normalize8(r), sign));
+  }
+  store3_pair(k.out_positions + 3 * v, k.out_positions + 3 * v + 3, out_p);
+}
+
+RASTRUM_AVX2 void dual_pair_avx2(const Kernel& k, std::size_t v) {
+  const auto& ia = k.joint_ids[v];
+  const auto& ib = k.joint_ids[v + 1];
+  const auto& wa = k.weights[v];
+  const auto& wb = k.weights[v + 1];
+  const float* qa = k.joints + ia[pivot_slot(wa)] * kJointFloats + kDual;
+  const float* qb = k.joints + ib[pivot_slot(wb)] * kJointFloats + kDual;
+  __m256 r = _mm256_setzero_ps(), d = r;
+  for (int s = 0; s < kMaxJointsPerVertex; ++s) {
+    const float* ja = k.joints + ia[s] * kJointFloats + kDual;
+    const float* jb = k.joints + ib[s] * kJointFloats + kDual;
+    const float da = ja[0] * qa[0] + ja[1] * qa[1] + ja[2] * qa[2] + ja[3] * qa[3];
+    const float db = jb[0] * qb[0] + jb[1] * qb[1] + jb[2] * qb[2] + jb[3] * qb[3];
+    const __m256 w = broadcast_pair(da < 0 ? -wa[s] : wa[s], db < 0 ? -wb[s] : wb[s]);
+    r = _mm256_fmadd_ps(w, load_pair(ja, jb), r);
+    d = _mm256_fmadd_ps(w, load_pair(ja + 4, jb + 4), d);
+  }
+  const __m256 inv = rsqrt_nr8(hsum8(_mm256_mul_ps(r, r)));
+  r = _mm256_mul_ps(r, inv);
+  d = _mm256_mul_ps(d, inv);
+  const __m256 rw = _mm256_shuffle_ps(r, r, _MM_SHUFFLE(3, 3, 3, 3));
+  const __m256 dw = _mm256_shuffle_ps(d, d, _MM_SHUFFLE(3, 3, 3, 3));
+  const __m256 t =
+      _mm256_mul_ps(_mm256_set1_ps(2.0f),
+                    _mm256_add_ps(_mm256_fmsub_ps(rw, d, _mm256_mul_ps(dw, r)), cross8(r, d)));
+  const __m256 out_p =
+      _mm256_add_ps(rotate_by8(r, rw, load3_pair(k.positions + 3 * v, k.positions + 3 * v + 3)), t);
+  if (k.normals) {
+    store3_pair(
+        k.out_normals + 3 * v, k.out_normals + 3 * v + 3,
+        normalize8(rotate_by8(r, rw, load3_pair(k.normals + 3 * v, k.normals + 3 * v + 3))));
+  }
+  store3_pair(k.out_positions + 3 * v, k.out_positions + 3 * v + 3, out_p);
 }
 
 __attribute__((target("avx2,fma"))) void skin_range_avx2(const Kernel& k, std::size_t begin,
                                                          std::size_t end) {
+  std::size_t v = begin;
   if (k.dual) {
-    for (std::size_t v = begin; v < end; ++v) {
-      if (rigid_vertex(k, v)) {
-        dual_vertex_avx2(k, v);
+    for (; v + 1 < end; v += 2) {
+      const bool a = rigid_vertex(k, v), b = rigid_vertex(k, v + 1);
+      if (a && b) {
+        dual_pair_avx2(k, v);
+      } else if (!a && !b) {
+        linear_pair_avx2(k, v);
       } else {
-        linear_vertex_avx2(k, v);
+        a ? dual_vertex_avx2(k, v) : linear_vertex_avx2(k, v);
+        b ? dual_vertex_avx2(k, v + 1) : linear_vertex_avx2(k, v + 1);
       }
     }
+    if (v < end) rigid_vertex(k, v) ? dual_vertex_avx2(k, v) : linear_vertex_avx2(k, v);
   } else {
-    for (std::size_t v = begin; v < end; ++v)
-      linear_vertex_avx2(k, v);
+    for (; v + 1 < end; v += 2)
+      linear_pair_avx2(k, v);
+    if (v < end) linear_vertex_avx2(k, v);
   }
 }
 #undef RASTRUM_AVX2
