@@ -1,6 +1,6 @@
 # One small program per chapter of the course notes, in course order. Each writes a PNG
 # into the current directory; ctest runs them from the build tree.
-foreach(example 01_lines 02_polygons 03_half_space 04_fills 05_line_clipping 06_transformations 07_sutherland_hodgman 08_weiler_atherton 09_color_models 10_dithering 11_chromaticity 12_palette 13_fractals 14_fractal_dimension 15_chaos_convergence 16_teapot_wireframe 17_pipeline 18_fragment_ops)
+foreach(example 01_lines 02_polygons 03_half_space 04_fills 05_line_clipping 06_transformations 07_sutherland_hodgman 08_weiler_atherton 09_color_models 10_dithering 11_chromaticity 12_palette 13_fractals 14_fractal_dimension 15_chaos_convergence 16_teapot_wireframe 17_pipeline 18_fragment_ops 19_skinning)
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE rastrum::rastrum)
   rastrum_warnings(example_${example})
