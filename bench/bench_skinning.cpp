@@ -207,7 +207,8 @@ void register_skinning_cases() {
 
 bool print_skinning_summary() {
   if (rates().empty()) return true;
-  const double glm = median(rates()["skin/lbs/glm"]);
+  const auto anchor = rates().find("skin/lbs/glm");
+  const double glm = anchor == rates().end() ? 0 : median(anchor->second);
   std::printf("\nskinning (%d vertices, %d joints, 4 influences; median Mverts/s%s):\n",
               kRings * kSlices, kJoints, smoke_mode() ? ", smoke mode: NOT a measurement" : "");
   for (const auto& [name, r] : rates()) {

@@ -587,16 +587,19 @@ RASTRUM_AVX2 void dual_pair_avx2(const Kernel& k, std::size_t v) {
   const auto& ib = k.joint_ids[v + 1];
   const auto& wa = k.weights[v];
   const auto& wb = k.weights[v + 1];
-  const float* qa = k.joints + ia[pivot_slot(wa)] * kJointFloats + kDual;
-  const float* qb = k.joints + ib[pivot_slot(wb)] * kJointFloats + kDual;
+  const __m256 pivot = load_pair(k.joints + ia[pivot_slot(wa)] * kJointFloats + kDual,
+                                 k.joints + ib[pivot_slot(wb)] * kJointFloats + kDual);
   __m256 r = _mm256_setzero_ps(), d = r;
   for (int s = 0; s < kMaxJointsPerVertex; ++s) {
     const float* ja = k.joints + ia[s] * kJointFloats + kDual;
     const float* jb = k.joints + ib[s] * kJointFloats + kDual;
-    const float da = ja[0] * qa[0] + ja[1] * qa[1] + ja[2] * qa[2] + ja[3] * qa[3];
-    const float db = jb[0] * qb[0] + jb[1] * qb[1] + jb[2] * qb[2] + jb[3] * qb[3];
-    const __m256 w = broadcast_pair(da < 0 ? -wa[s] : wa[s], db < 0 ? -wb[s] : wb[s]);
-    r = _mm256_fmadd_ps(w, load_pair(ja, jb), r);
+    const __m256 q = load_pair(ja, jb);
+    // The weight is negated where q . pivot < 0, as in the portable loop.
+    const __m256 below =
+        _mm256_cmp_ps(hsum8(_mm256_mul_ps(q, pivot)), _mm256_setzero_ps(), _CMP_LT_OQ);
+    const __m256 sign = _mm256_and_ps(below, _mm256_set1_ps(-0.0f));
+    const __m256 w = _mm256_xor_ps(broadcast_pair(wa[s], wb[s]), sign);
+    r = _mm256_fmadd_ps(w, q, r);
     d = _mm256_fmadd_ps(w, load_pair(ja + 4, jb + 4), d);
   }
   const __m256 inv = rsqrt_nr8(hsum8(_mm256_mul_ps(r, r)));
