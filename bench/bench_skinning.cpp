@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <numbers>
 #include <string>
@@ -92,6 +93,13 @@ std::map<std::string, std::vector<double>>& rates() {
   return r;
 }
 
+// The same per second of processor time, all threads together (the wall clock counts time
+// the process waited for a busy machine; this does not).
+std::map<std::string, std::vector<double>>& cpu_rates() {
+  static std::map<std::string, std::vector<double>> r;
+  return r;
+}
+
 std::vector<std::string>& failures() {
   static std::vector<std::string> f;
   return f;
@@ -102,6 +110,8 @@ void run_skin(benchmark::State& state, const std::string& name, Skin skin) {
   const SkinWorkload& w = workload();
   r3::Mesh out;
   skin(w, out);  // sizes the output once
+  timespec cpu0{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu0);
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
     skin(w, out);
@@ -110,10 +120,15 @@ void run_skin(benchmark::State& state, const std::string& name, Skin skin) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  timespec cpu1{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu1);
+  const double cpu_seconds =
+      double(cpu1.tv_sec - cpu0.tv_sec) + 1e-9 * double(cpu1.tv_nsec - cpu0.tv_nsec);
   const double vertices = double(w.rest.vertex_count()) * double(state.iterations());
   state.SetItemsProcessed(static_cast<std::int64_t>(vertices));
   state.counters["Mverts_per_s"] = vertices / seconds * 1e-6;
   rates()[name].push_back(vertices / seconds);
+  cpu_rates()[name].push_back(vertices / cpu_seconds);
   // Sanity: the tube's far end has moved, and nothing is NaN.
   const float last = out.positions[out.positions.size() - 3];
   if (!std::isfinite(last) || std::abs(last - (kJoints - 1)) < 1e-3f) {
@@ -209,12 +224,21 @@ bool print_skinning_summary() {
   if (rates().empty()) return true;
   const auto anchor = rates().find("skin/lbs/glm");
   const double glm = anchor == rates().end() ? 0 : median(anchor->second);
-  std::printf("\nskinning (%d vertices, %d joints, 4 influences; median Mverts/s%s):\n",
-              kRings * kSlices, kJoints, smoke_mode() ? ", smoke mode: NOT a measurement" : "");
+  const auto cpu_anchor = cpu_rates().find("skin/lbs/glm");
+  const double glm_cpu = cpu_anchor == cpu_rates().end() ? 0 : median(cpu_anchor->second);
+  std::printf("\nskinning (%d vertices, %d joints, 4 influences; medians%s):\n", kRings * kSlices,
+              kJoints, smoke_mode() ? ", smoke mode: NOT a measurement" : "");
+  std::printf("  %-28s %12s %10s %16s %10s\n", "", "Mverts/s", "vs glm", "Mverts/CPU-s", "vs glm");
   for (const auto& [name, r] : rates()) {
-    const double m = median(r);
-    std::printf("  %-28s %9.2f Mverts/s", name.c_str(), m * 1e-6);
-    if (glm > 0) std::printf("   %.2fx glm", m / glm);
+    const double m = median(r), c = median(cpu_rates()[name]);
+    std::printf("  %-28s %12.2f", name.c_str(), m * 1e-6);
+    if (glm > 0) {
+      std::printf(" %9.2fx", m / glm);
+    } else {
+      std::printf(" %10s", "-");
+    }
+    std::printf(" %16.2f", c * 1e-6);
+    if (glm_cpu > 0) std::printf(" %9.2fx", c / glm_cpu);
     std::printf("\n");
   }
   for (const std::string& f : failures())
