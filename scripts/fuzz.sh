@@ -19,6 +19,7 @@ targets=(
   "ifs tests/fuzz/corpus-ifs tests/fuzz/scene.dict 2048"
   "obj tests/fuzz/corpus-obj - 4096"
   "glut_events tests/fuzz/corpus-glut-events - 4096"
+  "animation tests/fuzz/corpus-animation tests/fuzz/animation.dict 4096"
 )
 
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DRASTRUM_FUZZ=ON \

@@ -48,3 +48,11 @@ target_include_directories(rastrum_fuzz_glut_events PRIVATE ${PROJECT_SOURCE_DIR
 target_link_libraries(rastrum_fuzz_glut_events PRIVATE rastrum::core)
 target_link_options(rastrum_fuzz_glut_events PRIVATE -fsanitize=fuzzer)
 rastrum_warnings(rastrum_fuzz_glut_events)
+
+#   ./build-fuzz/bin/rastrum_fuzz_animation -dict=tests/fuzz/animation.dict -max_total_time=60 \
+#       CORPUS_COPY tests/fuzz/corpus-animation
+add_executable(rastrum_fuzz_animation fuzz_animation.cpp)
+target_include_directories(rastrum_fuzz_animation PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(rastrum_fuzz_animation PRIVATE rastrum::io)
+target_link_options(rastrum_fuzz_animation PRIVATE -fsanitize=fuzzer)
+rastrum_warnings(rastrum_fuzz_animation)

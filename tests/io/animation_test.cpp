@@ -205,6 +205,19 @@ TEST(AnimationWebp, FrameTimesAndLoopCount) {
   EXPECT_EQ(webp_timing(encode(AnimationFormat::webp, two)).loop_count, 0);
 }
 
+TEST(AnimationWebp, IdenticalConsecutiveFramesShareOneFrame) {
+  // libwebp stores a repeated frame once, showing for the time of both; GIF keeps each.
+  const Image a = Image::create(8, 6, {1, 2, 3, 255}).value();
+  const Image b = Image::create(8, 6, {9, 2, 3, 255}).value();
+  const Bytes webp = encode(AnimationFormat::webp, {a, a, b}, {10, 0});
+  const std::vector<Image> back = decode(webp);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_TRUE(back[0] == a);
+  EXPECT_TRUE(back[1] == b);
+  EXPECT_EQ(webp_timing(webp).end_ms, (std::vector<int>{200, 300}));
+  EXPECT_EQ(decode(encode(AnimationFormat::gif, {a, a, b})).size(), 3u);
+}
+
 TEST(AnimationGif, RoundTripIsExactForFewColoursWithTransparency) {
   Rng rng{4};
   const std::vector<Rgba8> colors = random_colors(rng, 255, true);
