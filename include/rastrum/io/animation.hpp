@@ -24,8 +24,8 @@ enum class AnimationFormat {
 Result<AnimationFormat> animation_format_for(std::string_view file_name);
 
 struct AnimationOptions {
-  double fps = 24;     // frames per second, > 0; GIF rounds frame times to 1/100 s
-  int loop_count = 0;  // 0: loop forever
+  double fps = 24;     // frames per second, 0.01..1000; GIF rounds frame times to 1/100 s
+  int loop_count = 0;  // how many times the animation is shown, 1..65535; 0: loop forever
 };
 
 class AnimationEncoder {
