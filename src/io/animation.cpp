@@ -127,65 +127,62 @@ bool exact_palette(const Image& frame, ColorSet& set, Palette& palette,
   return true;
 }
 
-// The nearest palette entry (squared RGB distance) by a search outward from the query's
-// green value through the entries sorted by green: exact, and quick because entries whose
-// green alone is farther than the best match are never looked at.
+// The nearest palette entry (squared RGB distance, the lower index on a tie), exact and
+// quick: RGB space is cut into 16^3 cells of 16^3 colours, and the first query in a cell
+// lists the entries that can be nearest to some colour of the cell (those whose distance
+// to the cell is at most the smallest farthest distance of any entry); later queries there
+// look at those only.
 class NearestColor {
  public:
-  NearestColor(const Palette& palette, int count) : palette_(palette), n_(count) {
-    for (int k = 0; k < n_; ++k)
-      order_[std::size_t(k)] = k;
-    std::sort(order_.begin(), order_.begin() + n_, [&](int a, int b) {
-      const int ga = palette.colors[std::size_t(a)].Green;
-      const int gb = palette.colors[std::size_t(b)].Green;
-      return ga != gb ? ga < gb : a < b;
-    });
-    for (int k = 0; k < n_; ++k)
-      green_[std::size_t(k)] = palette.colors[std::size_t(order_[std::size_t(k)])].Green;
-  }
+  NearestColor(const Palette& palette, int count) : palette_(palette), n_(count) {}
 
-  int find(int r, int g, int b) const {
-    int hi = int(std::lower_bound(green_.begin(), green_.begin() + n_, g) - green_.begin());
-    int lo = hi - 1;
-    int best = order_[std::size_t(std::min(hi, n_ - 1))];
-    int best_d = INT_MAX;
-    auto test = [&](int entry) {
-      const GifColorType& c = palette_.colors[std::size_t(entry)];
+  int find(int r, int g, int b) {
+    const std::size_t cell = std::size_t((r >> 4) << 8 | (g >> 4) << 4 | (b >> 4));
+    if (first_[cell] < 0) build(cell);
+    const std::uint8_t* entry = candidates_.data() + first_[cell];
+    int best = entry[0], best_d = INT_MAX;
+    for (int k = 0; k < count_[cell]; ++k) {
+      const GifColorType& c = palette_.colors[entry[k]];
       const int dr = c.Red - r, dg = c.Green - g, db = c.Blue - b;
       const int d = dr * dr + dg * dg + db * db;
-      if (d < best_d || (d == best_d && entry < best)) {
+      if (d < best_d || (d == best_d && entry[k] < best)) {
         best_d = d;
-        best = entry;
-      }
-    };
-    while (lo >= 0 || hi < n_) {
-      if (hi < n_) {
-        const int dg = green_[std::size_t(hi)] - g;
-        if (dg * dg > best_d) {
-          hi = n_;
-        } else {
-          test(order_[std::size_t(hi)]);
-          ++hi;
-        }
-      }
-      if (lo >= 0) {
-        const int dg = g - green_[std::size_t(lo)];
-        if (dg * dg > best_d) {
-          lo = -1;
-        } else {
-          test(order_[std::size_t(lo)]);
-          --lo;
-        }
+        best = entry[k];
       }
     }
     return best;
   }
 
  private:
+  void build(std::size_t cell) {
+    const int lo[3] = {int(cell >> 8) << 4, int((cell >> 4) & 15) << 4, int(cell & 15) << 4};
+    std::array<int, 256> near{};
+    int bound = INT_MAX;
+    for (int e = 0; e < n_; ++e) {
+      const GifColorType& c = palette_.colors[std::size_t(e)];
+      const int v[3] = {c.Red, c.Green, c.Blue};
+      int nearest = 0, farthest = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int below = lo[k] - v[k], above = v[k] - (lo[k] + 15);
+        const int inside = std::max({below, above, 0});
+        nearest += inside * inside;
+        const int far = std::max(std::abs(v[k] - lo[k]), std::abs(v[k] - lo[k] - 15));
+        farthest += far * far;
+      }
+      near[std::size_t(e)] = nearest;
+      bound = std::min(bound, farthest);
+    }
+    first_[cell] = int(candidates_.size());
+    for (int e = 0; e < n_; ++e)
+      if (near[std::size_t(e)] <= bound) candidates_.push_back(std::uint8_t(e));
+    count_[cell] = int(candidates_.size()) - first_[cell];
+  }
+
   const Palette& palette_;
   int n_;
-  std::array<int, 256> order_{};
-  std::array<int, 256> green_{};
+  std::vector<int> first_ = std::vector<int>(4096, -1);  // offset in candidates_, -1: not built
+  std::vector<int> count_ = std::vector<int>(4096, 0);
+  std::vector<std::uint8_t> candidates_;
 };
 
 // giflib's colour quantizer sorts with a file-scope variable, so calls must not overlap.
@@ -257,7 +254,7 @@ Status reduced_palette(const Image& frame, GifScratch& s, Palette& palette) {
     palette.size = size + 1;
   }
 
-  const NearestColor nearest(palette, size);
+  NearestColor nearest(palette, size);
   // Errors in sixteenths, three channels per pixel, one pixel of margin either side.
   const std::size_t row_len = 3 * (std::size_t(w) + 2);
   s.error_a.assign(row_len, 0);
