@@ -20,6 +20,7 @@ targets=(
   "obj tests/fuzz/corpus-obj - 4096"
   "gltf tests/fuzz/corpus-gltf tests/fuzz/gltf.dict 8192"
   "glut_events tests/fuzz/corpus-glut-events - 4096"
+  "animation tests/fuzz/corpus-animation tests/fuzz/animation.dict 4096"
 )
 
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DRASTRUM_FUZZ=ON \
