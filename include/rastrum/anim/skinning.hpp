@@ -76,6 +76,7 @@ bool is_rigid(const Mat4& m);
 // must have passed prepare_weights for this mesh and skeleton. The fast path works in
 // float with SIMD; the results match skin_reference to float rounding (tests bound it).
 // The output is the same for any thread count; `threads` 0 means one per hardware thread.
+// `out` must be another mesh than `rest` (an error otherwise).
 struct SkinOptions {
   SkinningMethod method = SkinningMethod::linear_blend;
   int threads = 1;
