@@ -9,7 +9,9 @@
 //                                                   transpose of the blended matrix,
 //                                                   then normalised)
 //   dual quaternions:  the rigid motion of normalize(sum_k s_k w_k dq(M_{j_k})), where s_k
-//                      = +-1 keeps every quaternion in the first one's hemisphere.
+//                      = +-1 keeps every quaternion in the hemisphere of the vertex's
+//                      first joint with a positive weight (normals: rotated by the
+//                      blend's rotation, then normalised).
 // Dual quaternions keep a twisted joint's volume where linear blending collapses it (the
 // "candy wrapper"); they take only rigid joint motions (rotation and translation), so a
 // scaled joint falls back to linear blending for the vertices it moves.
