@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -464,6 +465,26 @@ TEST(GltfImport, TheCommittedSkinnedCylinderIsWhatTheProgramMakes) {
   EXPECT_EQ(r->skins[0].joints.size(), 2u);
   ASSERT_EQ(r->animations.size(), 1u);
   EXPECT_EQ(r->animations[0].name, "bend");
+}
+
+TEST(GltfImport, TheFuzzSeedsImport) {
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(RASTRUM_SOURCE_DIR "/tests/fuzz/corpus-gltf")) {
+    const std::string text = read_text(entry.path().string());
+    auto r = import_memory(as_bytes(text), "", entry.path().filename().string());
+    EXPECT_TRUE(r.ok()) << r.error().message;
+    ++files;
+  }
+  EXPECT_GE(files, 4);
+  auto r = import_file(RASTRUM_SOURCE_DIR "/tests/fuzz/corpus-gltf/skinned.glb");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->nodes.size(), 3u);                 // "fixed" is outside the scene
+  EXPECT_EQ(r->meshes[0].primitives.size(), 2u);  // the LINES primitive is skipped
+  ASSERT_EQ(r->animations.size(), 1u);
+  EXPECT_EQ(r->animations[0].tracks.size(), 3u);
+  EXPECT_EQ(r->animations[0].tracks[0].interpolation, anim::Interpolation::cubic);
+  EXPECT_TRUE(r->materials[0].blend);
 }
 
 // Each malformed model fails with a message naming the file and the place.
