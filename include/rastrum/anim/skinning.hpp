@@ -9,7 +9,9 @@
 //                                                   transpose of the blended matrix,
 //                                                   then normalised)
 //   dual quaternions:  the rigid motion of normalize(sum_k s_k w_k dq(M_{j_k})), where s_k
-//                      = +-1 keeps every quaternion in the first one's hemisphere.
+//                      = +-1 keeps every quaternion in the hemisphere of the vertex's
+//                      first joint with a positive weight (normals: rotated by the
+//                      blend's rotation, then normalised).
 // Dual quaternions keep a twisted joint's volume where linear blending collapses it (the
 // "candy wrapper"); they take only rigid joint motions (rotation and translation), so a
 // scaled joint falls back to linear blending for the vertices it moves.
@@ -76,6 +78,7 @@ bool is_rigid(const Mat4& m);
 // must have passed prepare_weights for this mesh and skeleton. The fast path works in
 // float with SIMD; the results match skin_reference to float rounding (tests bound it).
 // The output is the same for any thread count; `threads` 0 means one per hardware thread.
+// `out` must be another mesh than `rest` (an error otherwise).
 struct SkinOptions {
   SkinningMethod method = SkinningMethod::linear_blend;
   int threads = 1;
