@@ -6,6 +6,7 @@ function(rastrum_cli_test name source)
 endfunction()
 
 rastrum_cli_test(cli_tests cli_test.cpp rastrum::io rastrum::scene)
+rastrum_cli_test(render_frames_cli_tests render_frames_cli_test.cpp rastrum::io)
 rastrum_cli_test(clip_cli_tests clip_cli_test.cpp rastrum::geometry)
 rastrum_cli_test(clip_line_cli_tests clip_line_cli_test.cpp)
 rastrum_cli_test(color_cli_tests color_cli_test.cpp)

@@ -58,7 +58,7 @@ TEST(SceneParse, UnknownKeyWithoutHintListsTheKeys) {
             R"(scene.json: shapes[0]: unknown key "points" (keys of a line: "type", "from", )"
             R"("to", "color", "algorithm"))");
   EXPECT_EQ(error_of(R"({"canvas": {"width": 10, "height": 10}, "version": 1})"),
-            R"(scene.json: unknown key "version" (keys of a scene: "canvas", "shapes"))");
+            R"(scene.json: unknown key "version" (keys of a scene: "canvas", "animation", "shapes"))");
 }
 
 TEST(SceneParse, UnknownKeysAreReportedBeforeMissingOnes) {
