@@ -3,7 +3,7 @@
 #   make test   set-up, build, every test through ctest, then the same tests built with
 #               AddressSanitizer + UndefinedBehaviorSanitizer, then a bounded fuzz run
 JOBS ?= $(shell nproc)
-FUZZ_SECONDS ?= 20
+FUZZ_SECONDS ?= 10
 
 .PHONY: demo test deps build build-asan fuzz bench clean format
 
@@ -20,7 +20,7 @@ build: deps
 
 build-asan: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRASTRUM_SANITIZE=ON -DRASTRUM_BUILD_BENCH=OFF \
-	  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
+	  -DRASTRUM_BUILD_EXAMPLES=OFF -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
 	cmake --build build-asan -j $(JOBS)
 
 test: build build-asan

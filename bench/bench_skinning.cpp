@@ -21,6 +21,9 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/dual_quaternion.hpp>
 
 #include "harness.hpp"
 #include "rastrum/anim/quaternion.hpp"
@@ -183,6 +186,50 @@ void glm_linear(benchmark::State& state, std::string name) {
   });
 }
 
+// The dual-quaternion anchor: glm's dualquat per joint, blended per vertex with the
+// hemisphere of the first joint, normalised, applied to the position and (its rotation) to
+// the normal.
+void glm_dual_quaternion(benchmark::State& state, std::string name) {
+  std::vector<glm::dualquat> joints;
+  for (const Mat4& m : workload().skinning) {
+    glm::mat3 r;
+    for (int row = 0; row < 3; ++row)
+      for (int c = 0; c < 3; ++c)
+        r[c][row] = static_cast<float>(m.m[row][c]);
+    const glm::vec3 t(static_cast<float>(m.m[0][3]), static_cast<float>(m.m[1][3]),
+                      static_cast<float>(m.m[2][3]));
+    joints.emplace_back(glm::quat_cast(r), t);
+  }
+  run_skin(state, name, [&](const SkinWorkload& w, r3::Mesh& out) {
+    const std::size_t n = w.rest.vertex_count();
+    out.positions.resize(3 * n);
+    out.normals.resize(3 * n);
+    for (std::size_t v = 0; v < n; ++v) {
+      const auto& ids = w.weights.joints[v];
+      const auto& ws = w.weights.weights[v];
+      const glm::dualquat& first = joints[ids[0]];
+      glm::dualquat b = first * ws[0];
+      for (int k = 1; k < 4; ++k) {
+        const glm::dualquat& q = joints[ids[std::size_t(k)]];
+        const float sign = glm::dot(first.real, q.real) < 0 ? -1.0f : 1.0f;
+        b = b + q * (sign * ws[std::size_t(k)]);
+      }
+      b = glm::normalize(b);
+      const glm::vec3 p = b * glm::vec3(w.rest.positions[3 * v], w.rest.positions[3 * v + 1],
+                                        w.rest.positions[3 * v + 2]);
+      const glm::vec3 nn =
+          glm::normalize(b.real * glm::vec3(w.rest.normals[3 * v], w.rest.normals[3 * v + 1],
+                                            w.rest.normals[3 * v + 2]));
+      out.positions[3 * v] = p.x;
+      out.positions[3 * v + 1] = p.y;
+      out.positions[3 * v + 2] = p.z;
+      out.normals[3 * v] = nn.x;
+      out.normals[3 * v + 1] = nn.y;
+      out.normals[3 * v + 2] = nn.z;
+    }
+  });
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -218,19 +265,24 @@ void register_skinning_cases() {
   add(p + "dqs/rastrum_reference", [p](benchmark::State& s) {
     reference(s, SkinningMethod::dual_quaternion, p + "dqs/rastrum_reference");
   });
+  add(p + "dqs/glm", [p](benchmark::State& s) { glm_dual_quaternion(s, p + "dqs/glm"); });
 }
 
 bool print_skinning_summary() {
   if (rates().empty()) return true;
-  const auto anchor = rates().find("skin/lbs/glm");
-  const double glm = anchor == rates().end() ? 0 : median(anchor->second);
-  const auto cpu_anchor = cpu_rates().find("skin/lbs/glm");
-  const double glm_cpu = cpu_anchor == cpu_rates().end() ? 0 : median(cpu_anchor->second);
+  // Each method against glm doing the same method.
+  auto anchor_of = [](const std::string& name,
+                      const std::map<std::string, std::vector<double>>& r) {
+    const std::string key = name.substr(0, name.find('/', 5)) + "/glm";
+    const auto it = r.find(key);
+    return it == r.end() ? 0.0 : median(it->second);
+  };
   std::printf("\nskinning (%d vertices, %d joints, 4 influences; medians%s):\n", kRings * kSlices,
               kJoints, smoke_mode() ? ", smoke mode: NOT a measurement" : "");
   std::printf("  %-28s %12s %10s %16s %10s\n", "", "Mverts/s", "vs glm", "Mverts/CPU-s", "vs glm");
   for (const auto& [name, r] : rates()) {
     const double m = median(r), c = median(cpu_rates()[name]);
+    const double glm = anchor_of(name, rates()), glm_cpu = anchor_of(name, cpu_rates());
     std::printf("  %-28s %12.2f", name.c_str(), m * 1e-6);
     if (glm > 0) {
       std::printf(" %9.2fx", m / glm);

@@ -2,13 +2,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <optional>
-#include <vector>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include <unistd.h>
 
@@ -54,8 +54,8 @@ int fail(int status, const std::string& message) {
 
 // A number range "A-B" or one number "A" (then B = A).
 template <class T>
-std::optional<std::pair<T, T>> parse_range(const std::string& text, T (*convert)(const std::string&,
-                                                                                std::size_t*)) {
+std::optional<std::pair<T, T>> parse_range(const std::string& text,
+                                           T (*convert)(const std::string&, std::size_t*)) {
   auto one = [&](const std::string& part) -> std::optional<T> {
     if (part.empty() || part.front() == '-' || part.front() == '+' || part.front() == ' ')
       return std::nullopt;
@@ -83,8 +83,12 @@ std::optional<std::pair<T, T>> parse_range(const std::string& text, T (*convert)
   return std::pair{*a, *b};
 }
 
-long long to_integer(const std::string& s, std::size_t* used) { return std::stoll(s, used); }
-double to_number(const std::string& s, std::size_t* used) { return std::stod(s, used); }
+long long to_integer(const std::string& s, std::size_t* used) {
+  return std::stoll(s, used);
+}
+double to_number(const std::string& s, std::size_t* used) {
+  return std::stod(s, used);
+}
 
 // The one integer conversion of a frame-name pattern ("%d", "%04d"), or an error.
 std::optional<std::string> check_pattern(const std::string& pattern) {
@@ -124,7 +128,8 @@ std::string default_frame_pattern(const std::string& scene) {
   return out + "_%04d.png";
 }
 
-// Renders the frames at `times` (the first numbered `first`), to numbered PNGs or one animated image.
+// Renders the frames at `times` (the first numbered `first`), to numbered PNGs or one animated
+// image.
 int render_frames(const scene::Scene& scene, const RenderArgs& args, std::int64_t first,
                   const std::vector<double>& times) {
   const std::size_t total = times.size();
@@ -139,14 +144,15 @@ int render_frames(const scene::Scene& scene, const RenderArgs& args, std::int64_
     if (auto problem = check_pattern(pattern)) return fail(kExitInvalid, *problem);
   }
   if (total > std::size_t(scene::kMaxFrames))
-    return fail(kExitInvalid, "rastrum: more than " + std::to_string(scene::kMaxFrames) + " frames");
+    return fail(kExitInvalid,
+                "rastrum: more than " + std::to_string(scene::kMaxFrames) + " frames");
 
   std::optional<io::AnimationEncoder> encoder;
   if (format) {
     io::AnimationOptions options;
     options.fps = scene.animation.fps;
-    auto made = io::AnimationEncoder::create(*format, scene.canvas.width, scene.canvas.height,
-                                              options);
+    auto made =
+        io::AnimationEncoder::create(*format, scene.canvas.width, scene.canvas.height, options);
     if (!made) return fail(kExitFailure, "rastrum: " + made.error().message);
     encoder.emplace(std::move(*made));
   }
@@ -172,9 +178,9 @@ int render_frames(const scene::Scene& scene, const RenderArgs& args, std::int64_
     } else {
       auto png = io::encode_png(*image);
       if (!png) return fail(kExitFailure, "rastrum: " + png.error().message);
-      const std::string name =
-          pattern.find('%') == std::string::npos ? pattern
-                                                 : frame_name(pattern, first + std::int64_t(k));
+      const std::string name = pattern.find('%') == std::string::npos
+                                   ? pattern
+                                   : frame_name(pattern, first + std::int64_t(k));
       if (auto written = io::write_file_atomic(name, *png); !written) {
         bar.finish();
         return fail(kExitFailure, "rastrum: cannot write " + written.message());
@@ -236,7 +242,8 @@ int run_render(const RenderArgs& args) {
 
   if (!args.frames.empty() || !args.time.empty()) {
     if (showcase)
-      return fail(kExitInvalid, "rastrum: --frames and --time need a SCENE (the showcase is still)");
+      return fail(kExitInvalid,
+                  "rastrum: --frames and --time need a SCENE (the showcase is still)");
     std::vector<double> times;
     std::int64_t first = 0, last = 0;
     if (!args.frames.empty()) {
@@ -318,7 +325,7 @@ Command add_render_command(CLI::App& program) {
       ->type_name("T0-T1|T")
       ->excludes(frames);
   app->add_flag("--frame-count", args->frame_count,
-               "Print the scene's number of frames (round(duration x fps)) and render nothing");
+                "Print the scene's number of frames (round(duration x fps)) and render nothing");
   app->add_option("--fps", args->fps, "Frames per second (default: the scene's, or 24)")
       ->check(CLI::Range(1e-6, 1000.0))
       ->type_name("F");

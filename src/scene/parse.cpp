@@ -627,10 +627,9 @@ constexpr Name<PolygonClipAlgorithm> kPolygonClippers[] = {
 const Keys kPolygonClipperNames = {"sutherland-hodgman", "weiler-atherton"};
 
 Result<std::vector<Shape>> parse_shape_list(const json& v, std::string_view path, int depth,
-                                             std::string_view folder);
+                                            std::string_view folder);
 
-Result<Shape> parse_clip(const json& v, std::string_view path, int depth,
-                                             std::string_view folder) {
+Result<Shape> parse_clip(const json& v, std::string_view path, int depth, std::string_view folder) {
   if (auto s = check_keys(
           v, path, {"type", "window", "line_algorithm", "polygon_algorithm", "shapes"}, "a clip");
       !s)
@@ -790,7 +789,7 @@ Result<Mat3> parse_transform_op(const json& v, std::string_view path) {
 }
 
 Result<Shape> parse_group(const json& v, std::string_view path, int depth,
-                                             std::string_view folder) {
+                          std::string_view folder) {
   if (auto s = check_keys(v, path, {"type", "transform", "shapes"}, "a group"); !s)
     return s.error();
   GroupShape group;
@@ -817,7 +816,7 @@ const Keys kShapeTypes = {
 
 // `depth` counts the clips and groups around the shape; bounded, so this recursion is too.
 Result<Shape> parse_shape(const json& v, std::string_view path, int depth,
-                                             std::string_view folder) {
+                          std::string_view folder) {
   if (!v.is_object()) return expected(path, "a shape object with a \"type\"", v);
   auto type = require(v, path, "type");
   if (!type) return type.error();
@@ -855,7 +854,7 @@ Result<Shape> parse_shape(const json& v, std::string_view path, int depth,
 }
 
 Result<std::vector<Shape>> parse_shape_list(const json& v, std::string_view path, int depth,
-                                             std::string_view folder) {
+                                            std::string_view folder) {
   if (!v.is_array()) return expected(path, "an array of shapes", v);
   std::vector<Shape> shapes;
   shapes.reserve(v.size());

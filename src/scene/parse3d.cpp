@@ -501,11 +501,10 @@ struct Appearance {
 Status parse_node(const json& v, const std::string& path, const MaterialTable& materials,
                   const Appearance& inherited, Node3d& node, Appearance& appearance) {
   if (!v.is_object()) return expected(path, "a node object", v);
-  if (auto s = check_keys(
-          v, path,
-          {"name", "transform", "mesh", "material", "back_material", "color", "skin", "gltf",
-           "children"},
-          "a node");
+  if (auto s = check_keys(v, path,
+                          {"name", "transform", "mesh", "material", "back_material", "color",
+                           "skin", "gltf", "children"},
+                          "a node");
       !s)
     return s.error();
   if (const json* name = find(v, "name")) {
@@ -619,12 +618,11 @@ Status parse_nodes(const json& v, std::string_view path, const MaterialTable& ma
 }  // namespace
 
 Result<Scene3dShape> parse_scene3d(const json& v, std::string_view path, std::string_view folder) {
-  if (auto s = check_keys(
-          v, path,
-          {"type", "region", "camera", "background", "depth_test", "shading", "cull", "front_face",
-           "light_model", "specular_model", "lights", "materials", "nodes", "animations",
-           "skinning"},
-          "a scene3d");
+  if (auto s = check_keys(v, path,
+                          {"type", "region", "camera", "background", "depth_test", "shading",
+                           "cull", "front_face", "light_model", "specular_model", "lights",
+                           "materials", "nodes", "animations", "skinning"},
+                          "a scene3d");
       !s)
     return s.error();
   Scene3dShape shape;
@@ -716,8 +714,8 @@ Result<Scene3dShape> parse_scene3d(const json& v, std::string_view path, std::st
   if (!nodes) return nodes.error();
   std::vector<PendingNodeKey> gltf_nodes, skins;
   std::uint64_t triangles = 0;
-  if (auto s = parse_nodes(**nodes, join(path, "nodes"), materials, shape, gltf_nodes, skins,
-                           triangles);
+  if (auto s =
+          parse_nodes(**nodes, join(path, "nodes"), materials, shape, gltf_nodes, skins, triangles);
       !s)
     return s.error();
   if (auto s = parse_animated_parts(v, path, folder, gltf_nodes, skins, triangles, shape); !s)

@@ -174,7 +174,8 @@ Result<std::array<double, 4>> get_key_value(const json& v, std::string_view path
     if (!s) return s.error();
     return std::array<double, 4>{*s, *s, *s, 0};
   }
-  auto t = get_numbers<3>(v, path, what == anim::TrackPath::scale ? "s or [sx, sy, sz]" : "[x, y, z]");
+  auto t =
+      get_numbers<3>(v, path, what == anim::TrackPath::scale ? "s or [sx, sy, sz]" : "[x, y, z]");
   if (!t) return t.error();
   return std::array<double, 4>{(*t)[0], (*t)[1], (*t)[2], 0};
 }
@@ -371,12 +372,12 @@ Status parse_skin(const json& v, std::string_view path, std::size_t node_index,
     policy = *p;
   }
   anim::SkinWeights weights = *data->weights;
-  if (Status s = anim::prepare_weights(weights, data->mesh->vertex_count(), skin.joints.size(),
-                                       policy);
+  if (Status s =
+          anim::prepare_weights(weights, data->mesh->vertex_count(), skin.joints.size(), policy);
       !s)
-    return fail(std::string(path.substr(0, path.size() - std::string_view(".skin").size())) +
-                    ".mesh",
-                s.message());
+    return fail(
+        std::string(path.substr(0, path.size() - std::string_view(".skin").size())) + ".mesh",
+        s.message());
   data->weights = std::make_shared<const anim::SkinWeights>(std::move(weights));
   node.skin = int(shape.skins.size());
   shape.skins.push_back(std::move(skin));
@@ -446,7 +447,9 @@ Status expand_gltf(const json& v, std::string_view path, std::size_t node_index,
         for (std::size_t a = 0; a < asset->animations.size(); ++a)
           if (asset->animations[a].name == name.get_ref<const std::string&>())
             plays[a] = found = true;
-        if (!found) return fail(index(ap, k), "the file has no animation named " + quote(name.get<std::string>()));
+        if (!found)
+          return fail(index(ap, k),
+                      "the file has no animation named " + quote(name.get<std::string>()));
       }
     } else {
       return expected(ap, "true, false or an array of animation names", *animations);
@@ -495,8 +498,8 @@ Status expand_gltf(const json& v, std::string_view path, std::size_t node_index,
       node.mesh = MeshSpec{std::move(data)};
       if (primitive.material >= 0)
         node.front = node.back = asset->materials[std::size_t(primitive.material)].gl;
-      node.place = place + ": meshes[" + std::to_string(n.mesh) + "].primitives[" +
-                   std::to_string(p) + "]";
+      node.place =
+          place + ": meshes[" + std::to_string(n.mesh) + "].primitives[" + std::to_string(p) + "]";
       shape.nodes.push_back(std::move(node));
     }
   }
@@ -625,7 +628,8 @@ Status parse_animated_parts(const json& v, std::string_view path, std::string_vi
                             const std::vector<PendingNodeKey>& skins, std::uint64_t triangles,
                             Scene3dShape& shape) {
   for (const PendingNodeKey& pending : gltf_nodes)
-    if (Status s = expand_gltf(*pending.value, pending.path, pending.node, folder, triangles, shape);
+    if (Status s =
+            expand_gltf(*pending.value, pending.path, pending.node, folder, triangles, shape);
         !s)
       return s;
   const NodeNames names(shape);
@@ -641,9 +645,9 @@ Status parse_animated_parts(const json& v, std::string_view path, std::string_vi
           for (const auto& j : data->weights->joints)
             for (std::uint16_t joint : j)
               if (joint >= skin.joints.size())
-                return fail(join(path, node.place), "a vertex names joint " + std::to_string(joint) +
-                                            " of a skin with " +
-                                            std::to_string(skin.joints.size()) + " joints");
+                return fail(join(path, node.place),
+                            "a vertex names joint " + std::to_string(joint) + " of a skin with " +
+                                std::to_string(skin.joints.size()) + " joints");
   }
   if (const json* animations = find(v, "animations")) {
     const std::string ap = join(path, "animations");

@@ -425,7 +425,8 @@ double shapes_end(const std::vector<Shape>& shapes) {
     for (const Shape& shape : *list) {
       if (const auto* clip = std::get_if<ClipShape>(&shape)) pending.push_back(&clip->shapes);
       if (const auto* group = std::get_if<GroupShape>(&shape)) pending.push_back(&group->shapes);
-      if (const auto* s3 = std::get_if<Scene3dShape>(&shape)) end = std::max(end, animation_end(*s3));
+      if (const auto* s3 = std::get_if<Scene3dShape>(&shape))
+        end = std::max(end, animation_end(*s3));
     }
   }
   return end;

@@ -33,10 +33,10 @@ bool operator==(const DataMesh& a, const DataMesh& b) {
 }
 
 bool operator==(const Node3d& a, const Node3d& b) {
-  return a.name == b.name && a.parent == b.parent && a.transform == b.transform &&
-         a.trs == b.trs && a.skin == b.skin &&
-         a.mesh == b.mesh && a.lit == b.lit && same_material(a.front, b.front) &&
-         same_material(a.back, b.back) && a.color == b.color && a.place == b.place;
+  return a.name == b.name && a.parent == b.parent && a.transform == b.transform && a.trs == b.trs &&
+         a.skin == b.skin && a.mesh == b.mesh && a.lit == b.lit &&
+         same_material(a.front, b.front) && same_material(a.back, b.back) && a.color == b.color &&
+         a.place == b.place;
 }
 
 bool operator==(const Scene3dShape& a, const Scene3dShape& b) {

@@ -35,8 +35,8 @@ Result<MeshSpec> parse_data_mesh(const nlohmann::json& v, std::string_view path)
 
 // After the node tree: expands glTF nodes, reads skins, the "animations" and "skinning"
 // keys of the shape. `triangles` is the count of the tree's meshes so far.
-Status parse_animated_parts(const nlohmann::json& v, std::string_view path,
-                            std::string_view folder, const std::vector<PendingNodeKey>& gltf_nodes,
+Status parse_animated_parts(const nlohmann::json& v, std::string_view path, std::string_view folder,
+                            const std::vector<PendingNodeKey>& gltf_nodes,
                             const std::vector<PendingNodeKey>& skins, std::uint64_t triangles,
                             Scene3dShape& shape);
 

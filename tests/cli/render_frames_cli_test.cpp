@@ -52,8 +52,8 @@ TEST_F(RenderFrames, NumberedFramesAreIndependent) {
   auto r = run("render slide.json --frames all -o f_%03d.png --threads 3");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
-  EXPECT_EQ(files(), (std::vector<std::string>{"f_000.png", "f_001.png", "f_002.png",
-                                               "f_003.png", "slide.json"}));
+  EXPECT_EQ(files(), (std::vector<std::string>{"f_000.png", "f_001.png", "f_002.png", "f_003.png",
+                                               "slide.json"}));
   for (int k = 0; k < 4; ++k) {
     const std::string alone = "alone_" + std::to_string(k) + ".png";
     r = run("render slide.json --threads 1 --frames " + std::to_string(k) + " -o " + alone);

@@ -19,7 +19,9 @@ namespace {
 std::string document(const std::string& shape, const std::string& extra = "") {
   return R"({"canvas": {"width": 64, "height": 48})" + extra + R"(, "shapes": [)" + shape + "]}";
 }
-std::string scene3d(const std::string& keys) { return R"({"type": "scene3d", )" + keys + "}"; }
+std::string scene3d(const std::string& keys) {
+  return R"({"type": "scene3d", )" + keys + "}";
+}
 
 std::string error_of(const std::string& keys, const std::string& extra = "") {
   auto scene = parse_scene(document(scene3d(keys), extra), "s.json");
@@ -255,8 +257,9 @@ TEST(SceneSkinning, Errors) {
       "triangles": [], "joints": [[1]], "weights": [[1]]}, "skin": {"joints": ["j"]}}])")
                 .substr(0, 35),
             "s.json: shapes[0].nodes[1].mesh: sk");
-  EXPECT_EQ(error_of(R"("nodes": [{"mesh": {"positions": [[0, 0, 0]], "triangles": [[0, 0, 1]]}}])"),
-            "s.json: shapes[0].nodes[0].mesh.triangles[0][2]: 1 is out of range (0..0)");
+  EXPECT_EQ(
+      error_of(R"("nodes": [{"mesh": {"positions": [[0, 0, 0]], "triangles": [[0, 0, 1]]}}])"),
+      "s.json: shapes[0].nodes[0].mesh.triangles[0][2]: 1 is out of range (0..0)");
   EXPECT_EQ(error_of(R"("nodes": [{"mesh": {"positions": [[0, 0, 0]], "triangles": [],
       "joints": [[0]]}}])"),
             "s.json: shapes[0].nodes[0].mesh: a skinned mesh gives both \"joints\" and "

@@ -57,8 +57,9 @@ TEST(SceneParse, UnknownKeyWithoutHintListsTheKeys) {
                                      "points": []})")),
             R"(scene.json: shapes[0]: unknown key "points" (keys of a line: "type", "from", )"
             R"("to", "color", "algorithm"))");
-  EXPECT_EQ(error_of(R"({"canvas": {"width": 10, "height": 10}, "version": 1})"),
-            R"(scene.json: unknown key "version" (keys of a scene: "canvas", "animation", "shapes"))");
+  EXPECT_EQ(
+      error_of(R"({"canvas": {"width": 10, "height": 10}, "version": 1})"),
+      R"(scene.json: unknown key "version" (keys of a scene: "canvas", "animation", "shapes"))");
 }
 
 TEST(SceneParse, UnknownKeysAreReportedBeforeMissingOnes) {

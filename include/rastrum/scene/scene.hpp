@@ -184,8 +184,8 @@ struct GroupShape {
 
 // How the document's time maps to frames: frame k shows time k / fps.
 struct AnimationSettings {
-  double fps = 24;                  // (0, 1000]
-  std::optional<double> duration;   // seconds; by default the latest end of the clips
+  double fps = 24;                 // (0, 1000]
+  std::optional<double> duration;  // seconds; by default the latest end of the clips
   friend bool operator==(const AnimationSettings&, const AnimationSettings&) = default;
 };
 inline constexpr std::int64_t kMaxFrames = 10'000'000;

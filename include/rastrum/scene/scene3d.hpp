@@ -127,9 +127,9 @@ struct Node3d {
   // The animated part of the local transform, after `transform`: local = transform *
   // T R S. Its rest value is the identity (or a glTF node's TRS); clips overwrite parts.
   anim::Trs trs;
-  int skin = -1;  // into Scene3dShape::skins: the mesh follows that skeleton
-  std::optional<MeshSpec> mesh;       // none: a joint that only carries a transform
-  bool lit = true;                    // false: drawn in `color`, without lighting
+  int skin = -1;                 // into Scene3dShape::skins: the mesh follows that skeleton
+  std::optional<MeshSpec> mesh;  // none: a joint that only carries a transform
+  bool lit = true;               // false: drawn in `color`, without lighting
   render3d::Material front, back;
   Rgba8 color{255, 255, 255, 255};
   std::string place;  // e.g. "nodes[0].children[2]", for messages
@@ -158,8 +158,8 @@ struct Scene3dShape {
   render3d::FrontFace front_face = render3d::FrontFace::ccw;
   render3d::LightModel light_model;
   render3d::SpecularModel specular_model = render3d::SpecularModel::half_vector;
-  std::vector<Light3d> lights;  // at most render3d::kMaxLights
-  std::vector<Node3d> nodes;    // pre-order: parents before their children
+  std::vector<Light3d> lights;    // at most render3d::kMaxLights
+  std::vector<Node3d> nodes;      // pre-order: parents before their children
   std::vector<anim::Clip> clips;  // tracks' `node` index `nodes`
   std::vector<Skin3d> skins;
   anim::SkinningMethod skinning = anim::SkinningMethod::linear_blend;
