@@ -861,14 +861,14 @@ TEST(Scene3dRender, ObjFilesLoadRelativeToTheScene) {
             "shapes[0]: nodes[0].mesh: /dev/null: not a regular file");
 }
 
-// The two example scenes render; the sun's centre is its emission colour exactly (black
+// The example scenes render; the sun's centre is its emission colour exactly (black
 // ambient and diffuse), at the pixel the camera's matrices put the origin.
 TEST(Scene3dRender, ExampleScenes) {
   auto read = [](const std::string& name) {
     std::ifstream in(std::string(RASTRUM_EXAMPLE_SCENES) + "/" + name, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   };
-  for (const char* name : {"robot_arm.json", "planets.json"}) {
+  for (const char* name : {"robot_arm.json", "planets.json", "skinned_arm.json"}) {
     const std::string text = read(name);
     ASSERT_FALSE(text.empty()) << name;
     auto scene = parse_scene(text, name);
