@@ -871,7 +871,7 @@ TEST(Scene3dRender, ExampleScenes) {
   for (const char* name : {"robot_arm.json", "planets.json", "skinned_arm.json"}) {
     const std::string text = read(name);
     ASSERT_FALSE(text.empty()) << name;
-    auto scene = parse_scene(text, name);
+    auto scene = parse_scene(text, std::string(RASTRUM_EXAMPLE_SCENES) + "/" + name);
     ASSERT_TRUE(scene.ok()) << scene.error().message;
     auto image = render_scene(*scene);
     ASSERT_TRUE(image.ok()) << image.error().message;
