@@ -152,6 +152,15 @@ void reference(benchmark::State& state, anim::SkinningMethod method, std::string
   });
 }
 
+void store(r3::Mesh& out, std::size_t v, glm::vec3 p, glm::vec3 n) {
+  out.positions[3 * v] = p.x;
+  out.positions[3 * v + 1] = p.y;
+  out.positions[3 * v + 2] = p.z;
+  out.normals[3 * v] = n.x;
+  out.normals[3 * v + 1] = n.y;
+  out.normals[3 * v + 2] = n.z;
+}
+
 // The anchor: glm, as straightforwardly as a user writes it.
 void glm_linear(benchmark::State& state, std::string name) {
   std::vector<glm::mat4> joints;
@@ -176,12 +185,7 @@ void glm_linear(benchmark::State& state, std::string name) {
       const glm::vec3 nn =
           glm::normalize(glm::vec3(m * glm::vec4(w.rest.normals[3 * v], w.rest.normals[3 * v + 1],
                                                  w.rest.normals[3 * v + 2], 0.0f)));
-      out.positions[3 * v] = p.x;
-      out.positions[3 * v + 1] = p.y;
-      out.positions[3 * v + 2] = p.z;
-      out.normals[3 * v] = nn.x;
-      out.normals[3 * v + 1] = nn.y;
-      out.normals[3 * v + 2] = nn.z;
+      store(out, v, glm::vec3(p), nn);
     }
   });
 }
@@ -220,12 +224,7 @@ void glm_dual_quaternion(benchmark::State& state, std::string name) {
       const glm::vec3 nn =
           glm::normalize(b.real * glm::vec3(w.rest.normals[3 * v], w.rest.normals[3 * v + 1],
                                             w.rest.normals[3 * v + 2]));
-      out.positions[3 * v] = p.x;
-      out.positions[3 * v + 1] = p.y;
-      out.positions[3 * v + 2] = p.z;
-      out.normals[3 * v] = nn.x;
-      out.normals[3 * v + 1] = nn.y;
-      out.normals[3 * v + 2] = nn.z;
+      store(out, v, glm::vec3(p), nn);
     }
   });
 }

@@ -260,6 +260,24 @@ Result<std::vector<Point>> get_points(const json& v, std::string_view path, Get 
   return points;
 }
 
+// The position in `names` of the string `v`, with a did-you-mean hint when it is unknown.
+Result<std::size_t> get_choice(const json& v, std::string_view path, std::string_view what,
+                               Keys names) {
+  if (!v.is_string()) return expected(path, "a string", v);
+  const auto& s = v.get_ref<const std::string&>();
+  std::size_t k = 0;
+  for (std::string_view name : names) {
+    if (name == s) return k;
+    ++k;
+  }
+  std::string message = "unknown " + std::string(what) + " " + quote(s);
+  if (auto hint = detail::closest_match(s, names))
+    message += " (did you mean " + quote(*hint) + "?)";
+  else
+    message += " (expected " + list_names(names, "or") + ")";
+  return fail(path, message);
+}
+
 }  // namespace parse_detail
 
 namespace {

@@ -30,23 +30,6 @@ namespace {
 
 constexpr std::size_t kMaxDataVertices = 1'000'000;
 
-Result<std::size_t> get_choice_of(const json& v, std::string_view path, std::string_view what,
-                                  Keys names) {
-  if (!v.is_string()) return expected(path, "a string", v);
-  const auto& s = v.get_ref<const std::string&>();
-  std::size_t k = 0;
-  for (std::string_view name : names) {
-    if (name == s) return k;
-    ++k;
-  }
-  std::string message = "unknown " + std::string(what) + " " + quote(s);
-  if (auto hint = detail::closest_match(s, names))
-    message += " (did you mean " + quote(*hint) + "?)";
-  else
-    message += " (expected " + list_names(names, "or") + ")";
-  return fail(path, message);
-}
-
 // [a, b, c, ...] of exactly n finite numbers.
 template <std::size_t N>
 Result<std::array<double, N>> get_numbers(const json& v, std::string_view path,
@@ -134,14 +117,14 @@ class NodeNames {
 };
 
 Result<anim::Loop> get_loop(const json& v, std::string_view path) {
-  auto k = get_choice_of(v, path, "loop mode", {"once", "repeat", "ping_pong"});
+  auto k = get_choice(v, path, "loop mode", {"once", "repeat", "ping_pong"});
   if (!k) return k.error();
   constexpr anim::Loop kLoops[] = {anim::Loop::once, anim::Loop::repeat, anim::Loop::ping_pong};
   return kLoops[*k];
 }
 
 Result<anim::WeightPolicy> get_weight_policy(const json& v, std::string_view path) {
-  auto k = get_choice_of(v, path, "weight policy", {"normalize", "reject"});
+  auto k = get_choice(v, path, "weight policy", {"normalize", "reject"});
   if (!k) return k.error();
   return *k == 0 ? anim::WeightPolicy::normalize : anim::WeightPolicy::reject;
 }
@@ -201,15 +184,15 @@ Result<anim::Track> parse_channel(const json& v, std::string_view path, const No
   track.node = *n;
   auto what = require(v, path, "path");
   if (!what) return what.error();
-  auto k = get_choice_of(**what, join(path, "path"), "channel path",
-                         {"translation", "rotation", "scale"});
+  auto k =
+      get_choice(**what, join(path, "path"), "channel path", {"translation", "rotation", "scale"});
   if (!k) return k.error();
   constexpr anim::TrackPath kPaths[] = {anim::TrackPath::translation, anim::TrackPath::rotation,
                                         anim::TrackPath::scale};
   track.path = kPaths[*k];
   if (const json* interpolation = find(v, "interpolation")) {
-    auto i = get_choice_of(*interpolation, join(path, "interpolation"), "interpolation",
-                           {"step", "linear", "cubic"});
+    auto i = get_choice(*interpolation, join(path, "interpolation"), "interpolation",
+                        {"step", "linear", "cubic"});
     if (!i) return i.error();
     constexpr anim::Interpolation kModes[] = {
         anim::Interpolation::step, anim::Interpolation::linear, anim::Interpolation::cubic};
@@ -665,8 +648,8 @@ Status parse_animated_parts(const json& v, std::string_view path, std::string_vi
     }
   }
   if (const json* skinning = find(v, "skinning")) {
-    auto k = get_choice_of(*skinning, join(path, "skinning"), "skinning method",
-                           {"linear_blend", "dual_quaternion"});
+    auto k = get_choice(*skinning, join(path, "skinning"), "skinning method",
+                        {"linear_blend", "dual_quaternion"});
     if (!k) return k.error();
     shape.skinning =
         *k == 0 ? anim::SkinningMethod::linear_blend : anim::SkinningMethod::dual_quaternion;

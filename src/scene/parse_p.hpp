@@ -38,6 +38,9 @@ Result<const json*> require(const json& object, std::string_view path, std::stri
 Result<std::int64_t> get_integer(const json& v, std::string_view path, std::int64_t lo,
                                  std::int64_t hi);
 Result<double> get_finite(const json& v, std::string_view path);
+// The position in `names` of the string `v`, with a did-you-mean hint when it is unknown.
+Result<std::size_t> get_choice(const json& v, std::string_view path, std::string_view what,
+                               Keys names);
 Result<bool> get_bool(const json& v, std::string_view path);
 // "#rrggbb", "#rrggbbaa", [r, g, b] or [r, g, b, a] with integers 0..255.
 Result<Rgba8> get_color(const json& v, std::string_view path);
