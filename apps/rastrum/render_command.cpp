@@ -327,7 +327,7 @@ Command add_render_command(CLI::App& program) {
   app->add_flag("--frame-count", args->frame_count,
                 "Print the scene's number of frames (round(duration x fps)) and render nothing");
   app->add_option("--fps", args->fps, "Frames per second (default: the scene's, or 24)")
-      ->check(CLI::Range(1e-6, 1000.0))
+      ->check(CLI::Range(0.01, 1000.0))
       ->type_name("F");
   app->footer(
       "Scene defaults: canvas background \"#000000\"; shape color \"#ffffff\"; line and\n"
