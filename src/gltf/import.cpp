@@ -1142,6 +1142,9 @@ Result<Asset> import_file(const std::string& path, const ImportOptions& options)
     const std::filesystem::path p(path);
     const std::string name = p.filename().string();
     std::error_code ec;
+    const auto status = std::filesystem::status(p, ec);
+    if (!std::filesystem::exists(status)) return make_error(path + ": no such file");
+    if (!std::filesystem::is_regular_file(status)) return make_error(path + ": not a regular file");
     const auto size = std::filesystem::file_size(p, ec);
     if (ec) return make_error(path + ": cannot read the file");
     if (size > kMaxFileBytes)

@@ -298,6 +298,56 @@ TEST(SceneSkinning, RendersTheDeformedMesh) {
   }
 }
 
+// A glTF file's trees go under the node, its skins and animations into the shape.
+TEST(SceneGltf, ImportsTheSkinnedCylinder) {
+  const std::string source = std::string(RASTRUM_EXAMPLE_SCENES) + "/s.json";
+  auto read = [&](const std::string& gltf) {
+    return parse_scene(document(scene3d(R"("nodes": [{"name": "holder", "gltf": )" + gltf + "}]")),
+                       source);
+  };
+  auto scene = read(R"({"file": "skinned_cylinder.gltf", "loop": "repeat"})");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const Scene3dShape& shape = shape_of(*scene);
+  ASSERT_EQ(shape.skins.size(), 1u);
+  EXPECT_EQ(shape.skins[0].joints.size(), 2u);
+  ASSERT_EQ(shape.clips.size(), 1u);
+  EXPECT_EQ(shape.clips[0].name, "bend");
+  EXPECT_EQ(shape.clips[0].loop, anim::Loop::repeat);
+  int skinned = 0;
+  for (const Node3d& node : shape.nodes) {
+    skinned += node.skin == 0;
+    if (&node != &shape.nodes[0]) {
+      EXPECT_GE(node.parent, 0);  // all under the holder
+    }
+  }
+  EXPECT_EQ(skinned, 1);
+  // The file's joints keep their names, so the shape's own animations can move them.
+  EXPECT_EQ(error_of(R"("nodes": [{"gltf": "skinned_cylinder.gltf"}],
+      "animations": [{"channels": [{"node": "lower", "path": "scale",
+                                    "keys": [{"time": 0, "value": 2}]}]}])"),
+            "s.json: shapes[0].nodes[0].gltf: skinned_cylinder.gltf: no such file");
+  auto named = parse_scene(document(scene3d(R"("nodes": [{"gltf": "skinned_cylinder.gltf"}],
+      "animations": [{"channels": [{"node": "lower", "path": "scale",
+                                    "keys": [{"time": 0, "value": 2}]}]}])")),
+                           source);
+  ASSERT_TRUE(named.ok()) << named.error().message;
+  EXPECT_EQ(shape_of(*named).clips.size(), 2u);
+
+  auto none = read(R"({"file": "skinned_cylinder.gltf", "animations": false})");
+  ASSERT_TRUE(none.ok());
+  EXPECT_TRUE(shape_of(*none).clips.empty());
+  auto unknown = read(R"({"file": "skinned_cylinder.gltf", "animations": ["wave"]})");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().message.substr(unknown.error().message.find("shapes")),
+            "shapes[0].nodes[0].gltf.animations[0]: the file has no animation named \"wave\"");
+  // Frames of the imported animation differ; its rest pose is frame 0.
+  RenderOptions later;
+  later.time = 1;
+  auto a = render_scene(*scene), b = render_scene(*scene, later);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_FALSE(*a == *b);
+}
+
 // Frame k of a range is the frame rendered alone: each frame depends on its time only.
 TEST(SceneAnimation, FramesAreIndependent) {
   std::ifstream in(std::string(RASTRUM_EXAMPLE_SCENES) + "/robot_arm.json", std::ios::binary);
