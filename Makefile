@@ -1,7 +1,8 @@
 # The two commands of README.md's quick start:
 #   make demo   set-up, Release build, renders the built-in showcase to showcase.png
 #   make test   set-up, build, every test through ctest, then the same tests built with
-#               AddressSanitizer + UndefinedBehaviorSanitizer, then a bounded fuzz run
+#               AddressSanitizer + UndefinedBehaviorSanitizer (the examples run in the
+#               Release build only), then a bounded fuzz run
 JOBS ?= $(shell nproc)
 FUZZ_SECONDS ?= 10
 
@@ -20,7 +21,7 @@ build: deps
 
 build-asan: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DRASTRUM_SANITIZE=ON -DRASTRUM_BUILD_BENCH=OFF \
-	  -DRASTRUM_BUILD_EXAMPLES=OFF -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
+	  -DRASTRUM_BUILD_EXAMPLES=OFF -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1"
 	cmake --build build-asan -j $(JOBS)
 
 test: build build-asan

@@ -129,7 +129,7 @@ rastrum_warnings(rastrum_w7_input)
 # One iteration of every benchmark, each drawing checked: seconds, for CI.
 if(BUILD_TESTING OR RASTRUM_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND rastrum_bench --smoke)
-  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120 LABELS bench COST 500)
 endif()
 
 target_sources(rastrum_bench PRIVATE bench_gl.cpp)

@@ -24,7 +24,7 @@ targets=(
 )
 
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DRASTRUM_FUZZ=ON \
-  -DRASTRUM_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" >/dev/null
+  -DRASTRUM_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" >/dev/null
 names=()
 for t in "${targets[@]}"; do
   read -r name _ _ _ <<<"$t"

@@ -157,5 +157,6 @@ if(corpus_rastrum_ready AND corpus_mesa_ready)
                    --compare $<TARGET_FILE:gl_image_compare>
                    --tolerances ${CMAKE_CURRENT_SOURCE_DIR}/tolerances.txt
                    --work ${CMAKE_CURRENT_BINARY_DIR}/frames)
-  set_tests_properties(gl_conformance PROPERTIES TIMEOUT 300)
+  # The longest test: a high cost makes ctest start it first, not leave it for the end.
+  set_tests_properties(gl_conformance PROPERTIES TIMEOUT 300 COST 1000)
 endif()
