@@ -32,17 +32,35 @@ for t in "${targets[@]}"; do
 done
 cmake --build build-fuzz -j "$jobs" --target "${names[@]}"
 
-for t in "${targets[@]}"; do
-  read -r name corpus dict max_len <<<"$t"
-  work=build-fuzz/corpus-$name
+# One target on a fresh copy of its corpus; its log stays in build-fuzz.
+run_target() {
+  local name corpus dict max_len
+  read -r name corpus dict max_len <<<"$1"
+  local work=build-fuzz/corpus-$name
   rm -rf "$work" && mkdir -p "$work" && cp "$corpus"/* "$work"/
-  args=(-max_total_time="$seconds" -rss_limit_mb=2048 -max_len="$max_len")
+  local args=(-max_total_time="$seconds" -rss_limit_mb=2048 -max_len="$max_len")
   [ "$dict" != - ] && args+=(-dict="$dict")
-  log=build-fuzz/fuzz-$name.log
+  local log=build-fuzz/fuzz-$name.log
   if ! "build-fuzz/bin/rastrum_fuzz_$name" "${args[@]}" "$work" 2>"$log"; then
     tail -50 "$log"
     echo "fuzz: rastrum_fuzz_$name failed (log: $log)" >&2
-    exit 1
+    return 1
   fi
   echo "fuzz $name: $(tail -1 "$log")"
+}
+
+# The targets run `jobs` at a time (each fuzzer is one process on one core).
+pids=()
+failed=0
+for t in "${targets[@]}"; do
+  run_target "$t" &
+  pids+=($!)
+  if [ ${#pids[@]} -ge "$jobs" ]; then
+    wait "${pids[0]}" || failed=1
+    pids=("${pids[@]:1}")
+  fi
 done
+for p in "${pids[@]}"; do
+  wait "$p" || failed=1
+done
+exit $failed
