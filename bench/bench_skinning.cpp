@@ -244,27 +244,22 @@ void register_skinning_cases() {
     b->UseRealTime()->Unit(benchmark::kMillisecond);
     if (smoke_mode()) b->Iterations(1)->Repetitions(1);
   };
-  const std::string p = "skin/";
-  add(p + "lbs/rastrum_fast_1t", [p](benchmark::State& s) {
-    fast(s, SkinningMethod::linear_blend, 1, p + "lbs/rastrum_fast_1t");
-  });
-  add(p + "lbs/rastrum_fast_2t", [p](benchmark::State& s) {
-    fast(s, SkinningMethod::linear_blend, 2, p + "lbs/rastrum_fast_2t");
-  });
-  add(p + "lbs/rastrum_reference", [p](benchmark::State& s) {
-    reference(s, SkinningMethod::linear_blend, p + "lbs/rastrum_reference");
-  });
-  add(p + "lbs/glm", [p](benchmark::State& s) { glm_linear(s, p + "lbs/glm"); });
-  add(p + "dqs/rastrum_fast_1t", [p](benchmark::State& s) {
-    fast(s, SkinningMethod::dual_quaternion, 1, p + "dqs/rastrum_fast_1t");
-  });
-  add(p + "dqs/rastrum_fast_2t", [p](benchmark::State& s) {
-    fast(s, SkinningMethod::dual_quaternion, 2, p + "dqs/rastrum_fast_2t");
-  });
-  add(p + "dqs/rastrum_reference", [p](benchmark::State& s) {
-    reference(s, SkinningMethod::dual_quaternion, p + "dqs/rastrum_reference");
-  });
-  add(p + "dqs/glm", [p](benchmark::State& s) { glm_dual_quaternion(s, p + "dqs/glm"); });
+  struct Method {
+    const char* tag;
+    SkinningMethod method;
+    void (*anchor)(benchmark::State&, std::string);
+  };
+  for (const Method& m : {Method{"lbs", SkinningMethod::linear_blend, glm_linear},
+                          Method{"dqs", SkinningMethod::dual_quaternion, glm_dual_quaternion}}) {
+    const std::string p = std::string("skin/") + m.tag + "/";
+    for (int threads : {1, 2}) {
+      const std::string name = p + "rastrum_fast_" + std::to_string(threads) + "t";
+      add(name, [=](benchmark::State& s) { fast(s, m.method, threads, name); });
+    }
+    add(p + "rastrum_reference",
+        [=](benchmark::State& s) { reference(s, m.method, p + "rastrum_reference"); });
+    add(p + "glm", [=](benchmark::State& s) { m.anchor(s, p + "glm"); });
+  }
 }
 
 bool print_skinning_summary() {

@@ -686,25 +686,19 @@ struct Importer {
       out.skinned = true;
       out.weights.joints.resize(n);
       out.weights.weights.resize(n);
-      for (std::size_t v = 0; v < n; ++v) {
-        double sum = 0;
-        for (int c = 0; c < 4; ++c) {
-          const float wc = w[4 * v + std::size_t(c)];
-          if (!(wc >= 0))
-            return fail(place + ".attributes.WEIGHTS_0",
-                        "vertex " + str(v) + " has a negative weight");
-          sum += wc;
+      for (std::size_t v = 0; v < n; ++v)
+        for (std::size_t c = 0; c < 4; ++c) {
+          out.weights.joints[v][c] = std::uint16_t(j[4 * v + c]);
+          out.weights.weights[v][c] = w[4 * v + c];
         }
-        if (!(sum > 0))
-          return fail(place + ".attributes.WEIGHTS_0", "vertex " + str(v) + "'s weights sum to 0");
-        if (options.weights == anim::WeightPolicy::reject && std::fabs(sum - 1) > 1e-3)
-          return fail(place + ".attributes.WEIGHTS_0",
-                      "vertex " + str(v) + "'s weights sum to " + std::to_string(sum) + ", not 1");
-        for (int c = 0; c < 4; ++c) {
-          const std::size_t k = 4 * v + std::size_t(c);
-          out.weights.joints[v][std::size_t(c)] = std::uint16_t(j[k]);
-          out.weights.weights[v][std::size_t(c)] = float(w[k] / sum);
-        }
+      // Joint indices are checked against the skin that uses the mesh, not here.
+      constexpr std::size_t kAnyJoint = std::size_t(1) << 16;
+      if (Status s = anim::prepare_weights(out.weights, n, kAnyJoint, options.weights); !s) {
+        // "skin weights: vertex 3: ..." -> "vertex 3: ...": the place says whose weights.
+        std::string message = s.message();
+        if (const std::size_t at = message.find("vertex "); at != std::string::npos)
+          message = message.substr(at);
+        return fail(place + ".attributes.WEIGHTS_0", message);
       }
     }
 
